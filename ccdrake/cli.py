@@ -1,0 +1,175 @@
+"""Command line: ``ccdrake <command> ...`` (also ``python -m ccdrake``).
+
+The CLI only wires: it parses arguments, calls library functions and prints their results. Each
+subcommand is one ``_add_<name>`` function (its arguments) and one ``_run_<name>`` function (its
+action) registered in ``COMMANDS``. Exit codes: 0 success, 2 bad input (a CcdrakeError, printed
+as one line on stderr, or an argparse usage error).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from ccdrake.errors import CcdrakeError
+
+__all__ = ["COMMANDS", "Command", "build_parser", "main"]
+
+EXIT_OK = 0
+EXIT_INPUT = 2
+
+
+@dataclass(frozen=True)
+class Command:
+    """One subcommand: its help line, how it adds its arguments, and what it runs."""
+
+    name: str
+    help: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], int]
+
+
+COMMANDS: dict[str, Command] = {}
+
+
+def _register(name: str, help: str, add_arguments: Callable[[argparse.ArgumentParser], None]):
+    def wrap(run: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
+        COMMANDS[name] = Command(name, help, add_arguments, run)
+        return run
+
+    return wrap
+
+
+# ---------------------------------------------------------------------------- decompose
+def _add_decompose(p: argparse.ArgumentParser) -> None:
+    from ccdrake.geometry.decompose import DecompositionSettings
+
+    d = DecompositionSettings()
+    p.add_argument("mesh", metavar="MESH", help="triangle mesh file (OBJ, STL, PLY, ...)")
+    p.add_argument("--out", metavar="DIR", help="write each convex piece as an OBJ file in DIR")
+    p.add_argument("--threshold", type=float, default=d.threshold, metavar="T",
+                   help=f"CoACD concavity threshold in (0, 1] (default {d.threshold})")
+    p.add_argument("--max-convex-hull", type=int, default=d.max_convex_hull, metavar="N",
+                   help="most pieces CoACD may return, -1 for no limit (default -1)")
+    p.add_argument("--seed", type=int, default=d.seed, help=f"CoACD seed (default {d.seed})")
+    p.add_argument("--scale", type=float, default=1.0,
+                   help="uniform scale applied to the mesh, e.g. 0.001 for mm (default 1)")
+    p.add_argument("--margin", type=float, default=d.piece_margin, metavar="M",
+                   help="push every CoACD piece's faces outward by M metres (default 0)")
+    p.add_argument("--tol", type=float, default=1e-9, metavar="M",
+                   help="pieces within M metres intersect, for the graph (default 1e-9)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="always run CoACD; do not read or write the decomposition cache")
+    p.add_argument("--cache-dir", metavar="DIR",
+                   help="decomposition cache folder (default $CCDRAKE_CACHE_DIR or "
+                        "~/.cache/ccdrake/decompositions)")
+
+
+@_register("decompose", "convex decomposition of a mesh and its leaf-set sequence",
+           _add_decompose)
+def _run_decompose(args: argparse.Namespace) -> int:
+    from ccdrake.geometry.decompose import DecompositionSettings, decompose_mesh, write_obj
+    from ccdrake.sequence import leaf_sequence
+
+    settings = DecompositionSettings(threshold=args.threshold,
+                                     max_convex_hull=args.max_convex_hull, seed=args.seed,
+                                     piece_margin=args.margin, verbose=args.verbose)
+    t0 = time.perf_counter()
+    objects = decompose_mesh(args.mesh, settings, args.cache_dir, use_cache=not args.no_cache,
+                             scale=args.scale)
+    elapsed = time.perf_counter() - t0
+    seq = leaf_sequence(objects, tol=args.tol)
+    print(format_decomposition(args.mesh, objects, seq, elapsed))
+    if args.out:
+        paths = write_obj(objects, args.out)
+        print(f"wrote {len(paths)} OBJ file(s) to {args.out}")
+    return EXIT_OK
+
+
+def format_decomposition(mesh: str, objects, seq, seconds: float) -> str:
+    """Readable report: pieces table, graph edges, V_init, leaf sets with their parents."""
+    width = max([4, *(len(o.name) for o in objects)])
+    lines = [f"{mesh}: {len(objects)} convex piece(s) in {seconds:.2f} s",
+             "", "pieces:", f"  {'#':>4}  {'name':<{width}}  {'vertices':>8}  {'volume m^3':>11}"]
+    lines += [f"  {i:>4}  {o.name:<{width}}  {len(o.vertices):>8}  {o.volume:>11.4e}"
+              for i, o in enumerate(objects)]
+    total = sum(o.volume for o in objects)
+    lines.append(f"  {'':>4}  {'total':<{width}}  {'':>8}  {total:>11.4e}")
+    edges = "  ".join(f"{i}-{j}" for i, j in seq.edges) or "(none)"
+    lines += ["", f"intersection graph ({len(seq.edges)} edge(s)):", f"  {edges}"]
+    lines += ["", f"initial set V_init ({len(seq.initial)}): "
+              + (", ".join(str(i) for i in seq.initial) or "(empty)")]
+    lines.append(f"leaf sets ({len(seq.leaf_sets)}), glued in this order, piece <- parent:")
+    if not seq.leaf_sets:
+        lines.append("  (none)")
+    for k, leaf in enumerate(seq.leaf_sets):
+        lines.append(f"  {k + 1}: " + ", ".join(f"{j} <- {seq.parent[j]}" for j in leaf))
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------- plumbing
+class _StderrHandler(logging.StreamHandler):
+    """Writes to whatever ``sys.stderr`` is at emit time (pytest swaps it per test)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+
+    @property
+    def stream(self):  # type: ignore[override]
+        return sys.stderr
+
+    @stream.setter
+    def stream(self, value) -> None:
+        pass
+
+
+def _configure_logging(verbose: bool) -> None:
+    log = logging.getLogger("ccdrake")
+    handler = next((h for h in log.handlers if isinstance(h, _StderrHandler)), None)
+    if handler is None:
+        handler = _StderrHandler()
+        handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+        log.addHandler(handler)
+    level = logging.DEBUG if verbose else logging.WARNING
+    handler.setLevel(level)
+    log.setLevel(level)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with one subparser per entry of ``COMMANDS``."""
+    from ccdrake import __version__
+
+    parser = argparse.ArgumentParser(
+        prog="ccdrake",
+        description="Narrow-passage path planning by collision constraint interpolation.",
+    )
+    parser.add_argument("--version", action="version", version=f"ccdrake {__version__}")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("-v", "--verbose", action="store_true",
+                        help="log progress (ccdrake and CoACD) to stderr")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for cmd in COMMANDS.values():
+        p = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help, parents=[common])
+        cmd.add_arguments(p)
+        p.set_defaults(_run=cmd.run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI on ``argv`` (default ``sys.argv[1:]``); returns the exit code."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, usage errors: keep main() returning
+        return exc.code if isinstance(exc.code, int) else (EXIT_OK if exc.code is None else 2)
+    _configure_logging(args.verbose)
+    try:
+        return int(args._run(args))
+    except CcdrakeError as exc:
+        message = " ".join(str(exc).split())
+        print(f"ccdrake {args.command}: error: {message}", file=sys.stderr)
+        return EXIT_INPUT

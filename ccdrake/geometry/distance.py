@@ -1,0 +1,281 @@
+"""Batched distance kernels between convex polytopes (pure numpy, vectorized over pairs).
+
+Three kernels, each over M pairs at once (vertex sets padded to a common count by repeating a
+vertex, which changes no support point):
+
+* `gjk_distance`: exact Euclidean distance, witness points and normal for SEPARATED pairs by the
+  Gilbert-Johnson-Keerthi iteration on the Minkowski difference A - B. The closest point of each
+  simplex (at most 4 points) is found by enumerating its 15 faces: the closest point of a simplex
+  to the origin is the projection onto the affine hull of the one face whose barycentric
+  coordinates are all positive and whose projection is shortest. GJK terminates finitely on
+  polytopes; we stop when the lower bound ``v.w / |v|`` is within ``rel_tol`` of ``|v|``.
+* `sat_penetration`: exact signed distance of OVERLAPPING pairs (minus the minimum translation
+  distance) by the separating-axis theorem: the best axis is a face normal of A or B or the cross
+  product of an edge direction of A with one of B.
+* `frank_wolfe_min`: min over x in conv(A) of a convex function g (the interpolated SDF of
+  eq. (2) in the planner, Section III), by pairwise Frank-Wolfe with a secant line search. The
+  duality gap ``grad g(x) . (x - s)`` is an upper bound on ``g(x) - min g`` and is returned.
+
+Sign convention: distances are positive when separated, negative when penetrating. Normals point
+from B to A: moving A along the normal increases the distance.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import combinations
+from typing import Callable
+
+import numpy as np
+
+_SUBSETS = [c for k in (1, 2, 3, 4) for c in combinations(range(4), k)]
+
+
+@dataclass
+class PairDistance:
+    """Result of a batched pair query, all arrays with leading dimension M.
+
+    distance : (M,) signed distance, m (negative = penetration depth).
+    point_a, point_b : (M, 3) witness points on A and on B (world frame).
+    normal : (M, 3) unit vector from B to A; d distance / d (translation of A) = normal.
+    iterations : (M,) iterations used.
+    """
+
+    distance: np.ndarray
+    point_a: np.ndarray
+    point_b: np.ndarray
+    normal: np.ndarray
+    iterations: np.ndarray
+
+
+def _support(v: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """argmax over vertices: v (M, K, 3), d (M, 3) -> index (M,)."""
+    return np.argmax(np.einsum("mkj,mj->mk", v, d), axis=1)
+
+
+def _closest_on_simplex(w: np.ndarray, valid: np.ndarray):
+    """Closest point to the origin of conv(w) for simplices w (M, 4, 3) with slot mask (M, 4).
+
+    Returns barycentric weights (M, 4) (zero on unused slots) and the closest point (M, 3).
+    """
+    m = w.shape[0]
+    best_norm = np.full(m, np.inf)
+    best_lam = np.zeros((m, 4))
+    for sub in _SUBSETS:
+        idx = list(sub)
+        ok = np.all(valid[:, idx], axis=1)
+        if not np.any(ok):
+            continue
+        w0 = w[:, idx[0]]
+        if len(idx) == 1:
+            lam = np.ones((m, 1))
+        else:
+            d = w[:, idx[1:]] - w0[:, None, :]  # (M, s-1, 3)
+            g = np.einsum("mij,mkj->mik", d, d)
+            rhs = -np.einsum("mij,mj->mi", d, w0)
+            det = np.linalg.det(g)
+            scale = np.einsum("mij,mij->m", d, d) ** (len(idx) - 1)
+            good = np.abs(det) > 1e-12 * np.maximum(scale, 1e-300)
+            ok &= good
+            gs = np.where(good[:, None, None], g, np.eye(len(idx) - 1))
+            mu = np.linalg.solve(gs, rhs[..., None])[..., 0]
+            lam = np.concatenate([1.0 - mu.sum(axis=1, keepdims=True), mu], axis=1)
+        ok &= np.all(lam > -1e-12, axis=1)
+        p = np.einsum("mi,mij->mj", lam, w[:, idx])
+        nrm = np.einsum("mj,mj->m", p, p)
+        take = ok & (nrm < best_norm)
+        if np.any(take):
+            best_norm[take] = nrm[take]
+            full = np.zeros((int(take.sum()), 4))
+            full[:, idx] = np.clip(lam[take], 0.0, None)
+            best_lam[take] = full
+    best_lam /= best_lam.sum(axis=1, keepdims=True)
+    return best_lam, np.einsum("mi,mij->mj", best_lam, w)
+
+
+def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_iter: int = 64):
+    """Distance between conv(va[m]) and conv(vb[m]) for every pair m.
+
+    va : (M, Ka, 3), vb : (M, Kb, 3) world-frame vertices. Returns (PairDistance, intersecting)
+    where ``intersecting`` (M,) marks pairs whose hulls overlap or touch within 1e-12 m; their
+    distance is 0 here (use `sat_penetration` for the depth).
+    """
+    m = va.shape[0]
+    rows = np.arange(m)
+    ia = np.zeros((m, 4), dtype=np.int64)
+    ib = np.zeros((m, 4), dtype=np.int64)
+    valid = np.zeros((m, 4), dtype=bool)
+    valid[:, 0] = True
+    w = np.zeros((m, 4, 3))
+    w[:, 0] = va[:, 0] - vb[:, 0]
+    lam = np.zeros((m, 4))
+    lam[:, 0] = 1.0
+    v = w[:, 0].copy()
+    active = np.ones(m, dtype=bool)
+    inter = np.zeros(m, dtype=bool)
+    iters = np.zeros(m, dtype=np.int64)
+    for _ in range(max_iter):
+        act = np.flatnonzero(active)
+        if act.size == 0:
+            break
+        iters[act] += 1
+        vv = np.einsum("mj,mj->m", v[act], v[act])
+        touching = vv <= 1e-24
+        sa = _support(va[act], -v[act])
+        sb = _support(vb[act], v[act])
+        wn = va[act, sa] - vb[act, sb]
+        gap = vv - np.einsum("mj,mj->m", v[act], wn)
+        # Stop: converged (lower bound meets upper bound), or the new point adds nothing.
+        dup = np.any(valid[act] & (ia[act] == sa[:, None]) & (ib[act] == sb[:, None]), axis=1)
+        done = touching | (gap <= rel_tol * vv) | dup
+        inter[act[touching]] = True
+        active[act[done]] = False
+        go = act[~done]
+        if go.size == 0:
+            break
+        # Insert the new point into a free slot (the simplex keeps at most 3 after reduction).
+        slot = np.argmin(valid[go], axis=1)
+        w[go, slot] = wn[~done]
+        ia[go, slot] = sa[~done]
+        ib[go, slot] = sb[~done]
+        valid[go, slot] = True
+        lam_g, v_g = _closest_on_simplex(w[go], valid[go])
+        lam[go] = lam_g
+        v[go] = v_g
+        valid[go] = lam_g > 0.0
+        full = valid[go].sum(axis=1) == 4  # origin inside a tetrahedron: overlap
+        inter[go[full]] = True
+        active[go[full]] = False
+    pa = np.einsum("mi,mij->mj", lam, va[rows[:, None], ia])
+    pb = np.einsum("mi,mij->mj", lam, vb[rows[:, None], ib])
+    diff = pa - pb
+    dist = np.sqrt(np.einsum("mj,mj->m", diff, diff))
+    dist[inter] = 0.0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        normal = diff / dist[:, None]
+    normal[inter | (dist == 0)] = 0.0
+    return PairDistance(dist, pa, pb, normal, iters), inter
+
+
+def _unique_directions(d: np.ndarray) -> np.ndarray:
+    """Unit edge directions with antiparallel duplicates merged, (K, 3)."""
+    d = d / np.linalg.norm(d, axis=1, keepdims=True)
+    flip = (d[:, 0] < 0) | ((d[:, 0] == 0) & ((d[:, 1] < 0) | ((d[:, 1] == 0) & (d[:, 2] < 0))))
+    d[flip] *= -1
+    _, keep = np.unique(np.round(d * 1e9).astype(np.int64), axis=0, return_index=True)
+    return d[np.sort(keep)]
+
+
+def sat_penetration(va, vb, normals_a, normals_b, edges_a, edges_b) -> PairDistance:
+    """Exact signed distance of overlapping polytopes by the separating-axis theorem.
+
+    One pair at a time (overlaps are rare on a feasible path; the work is vectorized over axes):
+    va (Ka, 3), vb (Kb, 3), normals (Pa, 3)/(Pb, 3) unit face normals, edges (Ea, 2)/(Eb, 2) vertex
+    index pairs. Returns a PairDistance of one row; ``distance`` <= 0 is minus the minimum
+    translation distance, ``normal`` the direction to move A out of B.
+    """
+    da = _unique_directions(va[edges_a[:, 1]] - va[edges_a[:, 0]])
+    db = _unique_directions(vb[edges_b[:, 1]] - vb[edges_b[:, 0]])
+    cross = np.cross(da[:, None, :], db[None, :, :]).reshape(-1, 3)
+    cn = np.linalg.norm(cross, axis=1)
+    cross = cross[cn > 1e-9] / cn[cn > 1e-9, None]
+    axes = np.concatenate([normals_a, normals_b, cross])
+    axes = np.concatenate([axes, -axes])
+    pa = va @ axes.T  # (Ka, K)
+    pb = vb @ axes.T
+    sep = pa.min(axis=0) - pb.max(axis=0)  # A beyond B along the axis
+    k = int(np.argmax(sep))
+    u = axes[k]
+    wa = va[np.argmin(pa[:, k])]
+    return PairDistance(
+        np.array([sep[k]]), wa[None], (wa - sep[k] * u)[None], u[None], np.array([0])
+    )
+
+
+def frank_wolfe_min(
+    fun: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
+    va: np.ndarray,
+    *,
+    x0_weights: np.ndarray | None = None,
+    gap_tol: float = 1e-6,
+    max_iter: int = 40,
+    line_steps: int = 4,
+):
+    """Minimise a convex ``fun`` over conv(va[m]) for every m by pairwise Frank-Wolfe.
+
+    fun : maps points (M', 3) to values (M',) and gradients (M', 3); it receives the rows of the
+        pairs still running, so it must accept a row subset: it is called as fun(x, rows).
+    va : (M, K, 3) vertices. x0_weights : (M, K) starting convex weights (default: the vertex
+        with the lowest value among the support points towards decreasing ``fun``).
+    Returns (x (M, 3), value (M,), grad (M, 3), weights (M, K), gap (M,), iterations (M,)).
+    Pairwise steps move weight from the worst active vertex to the best one, so the iterate is
+    always a convex combination with few active vertices and converges linearly on polytopes in
+    practice; the gap is a certified bound on the suboptimality of ``value``.
+    """
+    m, k, _ = va.shape
+    rows = np.arange(m)
+    if x0_weights is None:
+        lam = np.zeros((m, k))
+        x_c = va.mean(axis=1)
+        _, g_c = fun(x_c, rows)
+        lam[rows, np.argmin(np.einsum("mkj,mj->mk", va, g_c), axis=1)] = 1.0
+    else:
+        lam = np.array(x0_weights, dtype=float)
+    x = np.einsum("mk,mkj->mj", lam, va)
+    val, grad = fun(x, rows)
+    gap = np.full(m, np.inf)
+    iters = np.zeros(m, dtype=np.int64)
+    active = np.ones(m, dtype=bool)
+    for _ in range(max_iter):
+        act = np.flatnonzero(active)
+        if act.size == 0:
+            break
+        s_dot = np.einsum("mkj,mj->mk", va[act], grad[act])
+        s = np.argmin(s_dot, axis=1)
+        x_dot = np.einsum("mj,mj->m", x[act], grad[act])
+        gap[act] = x_dot - s_dot[np.arange(act.size), s]
+        done = gap[act] <= gap_tol
+        active[act[done]] = False
+        act, s, s_dot = act[~done], s[~done], s_dot[~done]
+        if act.size == 0:
+            break
+        iters[act] += 1
+        r = np.arange(act.size)
+        away_dot = np.where(lam[act] > 0, s_dot, -np.inf)
+        a = np.argmax(away_dot, axis=1)
+        gmax = lam[act, a]
+        d = va[act, s] - va[act, a]
+        phi0 = s_dot[r, s] - away_dot[r, a]  # directional derivative at 0 (< 0)
+        # Secant / regula falsi on the directional derivative over [0, gmax].
+        lo, hi = np.zeros(act.size), gmax.copy()
+        dlo, xhi = phi0, x[act] + gmax[:, None] * d
+        vhi, ghi = fun(xhi, act)
+        dhi = np.einsum("mj,mj->m", ghi, d)
+        gamma = gmax.copy()
+        best_v, best_g = vhi, ghi
+        inner = dhi > 0
+        for _ls in range(line_steps):
+            if not np.any(inner):
+                break
+            ii = np.flatnonzero(inner)
+            t = lo[ii] - dlo[ii] * (hi[ii] - lo[ii]) / (dhi[ii] - dlo[ii])
+            t = np.clip(t, lo[ii] + 1e-3 * (hi[ii] - lo[ii]), hi[ii] - 1e-3 * (hi[ii] - lo[ii]))
+            vt, gt = fun(x[act[ii]] + t[:, None] * d[ii], act[ii])
+            dt = np.einsum("mj,mj->m", gt, d[ii])
+            neg = dt <= 0
+            lo[ii[neg]], dlo[ii[neg]] = t[neg], dt[neg]
+            hi[ii[~neg]], dhi[ii[~neg]] = t[~neg], dt[~neg]
+            gamma[ii] = t
+            best_v[ii], best_g[ii] = vt, gt
+        # Keep the step only where it does not increase the value (convexity makes this rare).
+        better = best_v <= val[act]
+        gamma = np.where(better, gamma, 0.0)
+        upd = act[better]
+        lam[act, s] += gamma
+        lam[act, a] -= gamma
+        lam[act] = np.clip(lam[act], 0.0, None)
+        x[upd] = np.einsum("mk,mkj->mj", lam[upd], va[upd])
+        val[upd], grad[upd] = best_v[better], best_g[better]
+        stuck = act[~better]
+        active[stuck] = False
+    return x, val, grad, lam, gap, iters

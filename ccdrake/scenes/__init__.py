@@ -1,0 +1,111 @@
+"""Scenes: the planning problems, from YAML files, MoveIt messages or named generators.
+
+Public entry points:
+
+- ``load(path_or_name, seed=None) -> Scene``: a ``.yaml`` scene file (docs/scene_format.md) or
+  the name of a registered generator (``generator_names()``).
+- ``from_moveit(scene_yaml, request_yaml) -> Scene``: a moveit_msgs PlanningScene plus
+  MotionPlanRequest pair (MotionBenchMaker's format).
+- ``dump(scene, path)``, ``scene_to_dict(scene)``, ``scene_from_dict(d, source=...)``: write and
+  round-trip scenes (results embed ``scene_to_dict`` output).
+- ``register_generator(name, fn)``: make ``load(name, seed)`` call ``fn(seed) -> Scene``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ccdrake.errors import ProblemError
+from ccdrake.scenes.model import (
+    AttachedObject,
+    Box,
+    Cylinder,
+    MeshShape,
+    Obstacle,
+    PoseGoal,
+    Scene,
+    Shape,
+    Sphere,
+)
+from ccdrake.scenes.moveit import from_moveit, load_motionbenchmaker
+from ccdrake.scenes.registry import (
+    generate,
+    generator_names,
+    register_generator,
+    unregister_generator,
+)
+from ccdrake.scenes.yaml_io import (
+    check_scene_states,
+    dump,
+    load_yaml,
+    scene_from_dict,
+    scene_to_dict,
+    state_problems,
+)
+
+__all__ = [
+    "AttachedObject",
+    "Box",
+    "Cylinder",
+    "MeshShape",
+    "Obstacle",
+    "PoseGoal",
+    "Scene",
+    "Shape",
+    "Sphere",
+    "check_scene_states",
+    "data_dir",
+    "dump",
+    "example_names",
+    "from_moveit",
+    "generate",
+    "generator_names",
+    "load",
+    "load_motionbenchmaker",
+    "load_yaml",
+    "register_generator",
+    "scene_from_dict",
+    "scene_to_dict",
+    "state_problems",
+    "unregister_generator",
+]
+
+
+def data_dir() -> Path:
+    """Folder of the example scenes shipped with the package."""
+    return Path(__file__).resolve().parent / "data"
+
+
+def example_names() -> list[str]:
+    """Names of the shipped example scenes (``load`` accepts them, e.g. ``load("franka_shelf")``)."""
+    return sorted(p.stem for p in data_dir().glob("*.yaml"))
+
+
+def load(path_or_name: str | Path, seed: int | None = None, *, check_states: bool = True) -> Scene:
+    """Load a scene: a YAML file, a shipped example name, or a generator name.
+
+    Parameters
+    ----------
+    path_or_name : path of a ``.yaml``/``.yml`` scene file; or the name of a shipped example
+        (``example_names()``); or a generator name (``generator_names()``), called with ``seed``.
+    seed : passed to a generator; stored on a file scene that sets no ``seed`` of its own.
+    check_states : for files, also reject a start or goal outside the joint limits or in
+        collision (needs the robot model, hence pydrake; skipped if it is not installed).
+
+    Raises ProblemError when the file is invalid (naming file, key and value), or when
+    ``path_or_name`` is neither an existing file nor a known name.
+    """
+    text = str(path_or_name)
+    path = Path(text).expanduser()
+    if path.is_file():
+        return load_yaml(path, seed=seed, check_states=check_states)
+    if not isinstance(path_or_name, Path) and "/" not in text and "\\" not in text:
+        if text in generator_names():
+            return generate(text, seed)
+        example = data_dir() / f"{text}.yaml"
+        if example.is_file():
+            return load_yaml(example, seed=seed, check_states=check_states)
+    raise ProblemError(
+        f"cannot load scene {text!r}: it is neither an existing file nor a known scene name; "
+        f"generators: {generator_names()}; shipped examples: {example_names()}"
+    )

@@ -1,0 +1,668 @@
+"""The YAML scene format: parse and check a scene file, write one back.
+
+The format is documented in ``docs/scene_format.md``. Every error names the file, the key (a
+dotted path such as ``obstacles[2].pose.quaternion``) and the offending value, so a user can fix
+the file without reading code.
+
+Parsing needs only numpy and PyYAML. The two checks that need the robot (joint limits, start and
+goal in collision) live in :func:`state_problems`; they import ``ccdrake.robots`` and
+``ccdrake.validate`` (and so pydrake) lazily, and are skipped when those modules do not exist yet.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import importlib
+import logging
+import math
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ccdrake.errors import ProblemError
+from ccdrake.scenes.model import (
+    AttachedObject,
+    Box,
+    Cylinder,
+    MeshShape,
+    Obstacle,
+    PoseGoal,
+    Scene,
+    Sphere,
+)
+
+logger = logging.getLogger(__name__)
+
+#: A quaternion whose norm differs from 1 by at most this is normalised silently; beyond it the
+#: file is rejected (a typo is likelier than an intended scaling).
+QUATERNION_NORM_TOL = 1e-3
+#: A 4x4 matrix whose rotation block is orthonormal to this tolerance is re-orthonormalised (SVD).
+ROTATION_ORTHO_TOL = 1e-3
+#: Largest opening of one Franka finger, metres (Franka Hand: 80 mm stroke, 40 mm a finger).
+FRANKA_FINGER_MAX = 0.04
+#: Mesh file types the decomposition and the validator can read (via trimesh).
+MESH_SUFFIXES = (".obj", ".stl", ".ply", ".off", ".glb", ".gltf")
+#: Links of the Franka model that an object may be attached to or may touch.
+FRANKA_LINKS = tuple(f"panda_link{i}" for i in range(9)) + (
+    "panda_hand",
+    "panda_hand_tcp",
+    "panda_leftfinger",
+    "panda_rightfinger",
+)
+
+_TOP_KEYS = (
+    "name", "robot", "start", "goal", "obstacles", "attached", "safe_distance",
+    "finger_opening", "car_size", "planner", "seed",
+)
+_POSE_KEYS = ("position", "quaternion", "rpy", "matrix")
+_SHAPE_KEYS = {
+    "box": ("type", "size"),
+    "cylinder": ("type", "radius", "length"),
+    "sphere": ("type", "radius"),
+    "mesh": ("type", "file", "scale"),
+}
+_OBSTACLE_KEYS = ("id", "shape", "pose")
+_ATTACHED_KEYS = ("id", "shape", "link", "pose", "touch_links")
+_POSE_GOAL_KEYS = ("pose", "frame", "position_weight", "orientation_weight")
+
+
+# --------------------------------------------------------------------------------------------
+# YAML reading
+
+
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """SafeLoader that rejects duplicate keys and reads ``1e-3`` as a float.
+
+    PyYAML follows YAML 1.1, where ``1e-3`` (no dot) is a string; users write it as a number.
+    """
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
+def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
+    seen: dict[Any, Any] = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                "while constructing a mapping", node.start_mark,
+                f"found duplicate key {key!r}", key_node.start_mark,
+            )
+        seen[key] = True
+    return loader.construct_mapping(node, deep=deep)
+
+
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def read_yaml(path: str | Path) -> Any:
+    """Parse a YAML file; syntax errors and duplicate keys raise ProblemError naming the file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from exc
+    try:
+        return yaml.load(text, Loader=_Loader)  # noqa: S506 (a SafeLoader subclass)
+    except yaml.YAMLError as exc:
+        raise ProblemError(f"{path}: not valid YAML: {exc}") from exc
+
+
+# --------------------------------------------------------------------------------------------
+# Rotations (numpy only; conventions as Drake's RollPitchYaw and Eigen quaternions)
+
+
+def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
+    """(4,) unit quaternion [x, y, z, w] -> (3, 3) rotation matrix."""
+    x, y, z, w = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
+    """(3, 3) rotation matrix -> (4,) unit quaternion [x, y, z, w] with w >= 0 (Shepperd)."""
+    R = np.asarray(R, dtype=float)
+    tr = np.trace(R)
+    diag = np.diag(R)
+    i = int(np.argmax(np.r_[tr, diag]))
+    if i == 0:
+        s = 2.0 * math.sqrt(1.0 + tr)
+        q = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1], 0.25 * s * s])
+    else:
+        a = i - 1
+        b, c = (a + 1) % 3, (a + 2) % 3
+        s = 2.0 * math.sqrt(1.0 + R[a, a] - R[b, b] - R[c, c])
+        q = np.empty(4)
+        q[a] = 0.25 * s * s
+        q[b] = R[b, a] + R[a, b]
+        q[c] = R[c, a] + R[a, c]
+        q[3] = R[c, b] - R[b, c]
+    q = q / np.linalg.norm(q)
+    return -q if q[3] < 0 else q
+
+
+def rpy_to_matrix(rpy: np.ndarray) -> np.ndarray:
+    """(3,) roll, pitch, yaw (rad) -> R = Rz(yaw) Ry(pitch) Rx(roll), as URDF and Drake."""
+    r, p, y = rpy
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def make_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """(3, 3) rotation and (3,) translation -> (4, 4) homogeneous transform."""
+    X = np.eye(4)
+    X[:3, :3] = R
+    X[:3, 3] = p
+    return X
+
+
+# --------------------------------------------------------------------------------------------
+# Checked field readers. ``ctx`` is the file (or source) name; ``key`` the dotted key path.
+
+
+def _show(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 200 else text[:197] + "..."
+
+
+def _fail(ctx: str, key: str, problem: str, value: Any) -> ProblemError:
+    return ProblemError(f"{ctx}: key '{key}': {problem}; got {_show(value)}")
+
+
+def _check_keys(ctx: str, key: str, value: Any, allowed: tuple[str, ...], required=()) -> dict:
+    if not isinstance(value, Mapping):
+        raise _fail(ctx, key, f"expected a mapping with keys {list(allowed)}", value)
+    for k in value:
+        if k not in allowed:
+            close = difflib.get_close_matches(str(k), allowed, n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            where = f"{key}.{k}" if key else str(k)
+            raise _fail(ctx, where, f"unknown key{hint}; allowed keys: {list(allowed)}", k)
+    for k in required:
+        if k not in value:
+            where = f"{key}.{k}" if key else str(k)
+            raise ProblemError(f"{ctx}: key '{where}': missing (required)")
+    return dict(value)
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+
+
+def _number(ctx: str, key: str, value: Any, *, positive=False, nonneg=False) -> float:
+    if not _is_number(value):
+        raise _fail(ctx, key, "expected a number", value)
+    x = float(value)
+    if not math.isfinite(x):
+        raise _fail(ctx, key, "expected a finite number (no NaN or inf)", value)
+    if positive and x <= 0:
+        raise _fail(ctx, key, "expected a positive number", value)
+    if nonneg and x < 0:
+        raise _fail(ctx, key, "expected a number >= 0", value)
+    return x
+
+
+def _vector(ctx: str, key: str, value: Any, n: int, *, positive=False) -> np.ndarray:
+    if not isinstance(value, (list, tuple, np.ndarray)) or len(value) != n:
+        got = f" of length {len(value)}" if isinstance(value, (list, tuple)) else ""
+        raise _fail(ctx, key, f"expected a list of {n} numbers{got}", value)
+    if not all(_is_number(v) for v in value):
+        raise _fail(ctx, key, f"expected a list of {n} numbers", value)
+    arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise _fail(ctx, key, "expected finite numbers (no NaN or inf)", value)
+    if positive and np.any(arr <= 0):
+        raise _fail(ctx, key, "expected positive numbers (sizes are full extents in metres)", value)
+    return arr
+
+
+def _string(ctx: str, key: str, value: Any) -> str:
+    if not isinstance(value, str) or not value.strip():
+        raise _fail(ctx, key, "expected a non-empty string", value)
+    return value
+
+
+def unit_quaternion(ctx: str, key: str, value: Any) -> np.ndarray:
+    """Check a quaternion [x, y, z, w]: reject zero norm and norms off 1 by more than the
+    tolerance, normalise the rest."""
+    q = _vector(ctx, key, value, 4)
+    norm = float(np.linalg.norm(q))
+    if norm < 1e-9:
+        raise _fail(ctx, key, "quaternion [x, y, z, w] has zero norm", value)
+    if abs(norm - 1.0) > QUATERNION_NORM_TOL:
+        raise _fail(
+            ctx, key,
+            f"quaternion [x, y, z, w] is not unit (norm {norm:.6g}, tolerance "
+            f"{QUATERNION_NORM_TOL}); normalise it in the file", value,
+        )
+    return q / norm
+
+
+def _rotation_matrix(ctx: str, key: str, R: np.ndarray, value: Any) -> np.ndarray:
+    err = float(np.max(np.abs(R @ R.T - np.eye(3))))
+    if err > ROTATION_ORTHO_TOL or np.linalg.det(R) <= 0:
+        raise _fail(ctx, key, f"rotation block is not a proper rotation (|R R^T - I| = {err:.3g})", value)
+    U, _, Vt = np.linalg.svd(R)
+    return U @ Vt
+
+
+def parse_pose(ctx: str, key: str, value: Any) -> np.ndarray:
+    """A pose mapping -> (4, 4). Forms: {position, quaternion} | {position, rpy} | {matrix}."""
+    if value is None:
+        return np.eye(4)
+    d = _check_keys(ctx, key, value, _POSE_KEYS)
+    if "matrix" in d:
+        if len(d) > 1:
+            raise _fail(ctx, f"{key}.matrix", "a 4x4 matrix excludes position/quaternion/rpy", sorted(d))
+        m = d["matrix"]
+        if not isinstance(m, (list, tuple)) or len(m) != 4:
+            raise _fail(ctx, f"{key}.matrix", "expected 4 rows of 4 numbers", m)
+        rows = [_vector(ctx, f"{key}.matrix[{i}]", row, 4) for i, row in enumerate(m)]
+        X = np.array(rows)
+        if not np.allclose(X[3], [0, 0, 0, 1], atol=1e-9):
+            raise _fail(ctx, f"{key}.matrix[3]", "last row must be [0, 0, 0, 1]", m[3])
+        X[:3, :3] = _rotation_matrix(ctx, f"{key}.matrix", X[:3, :3], m)
+        return X
+    if "quaternion" in d and "rpy" in d:
+        raise _fail(ctx, f"{key}.rpy", "give either quaternion or rpy, not both", d["rpy"])
+    p = _vector(ctx, f"{key}.position", d.get("position", [0.0, 0.0, 0.0]), 3)
+    if "quaternion" in d:
+        R = quaternion_to_matrix(unit_quaternion(ctx, f"{key}.quaternion", d["quaternion"]))
+    elif "rpy" in d:
+        R = rpy_to_matrix(_vector(ctx, f"{key}.rpy", d["rpy"], 3))
+    else:
+        R = np.eye(3)
+    return make_pose(R, p)
+
+
+def parse_shape(ctx: str, key: str, value: Any, base_dir: Path | None):
+    """A shape mapping (``type:`` box | cylinder | sphere | mesh) -> model shape."""
+    if not isinstance(value, Mapping):
+        raise _fail(ctx, key, f"expected a mapping with 'type' one of {list(_SHAPE_KEYS)}", value)
+    kind = value.get("type")
+    if kind not in _SHAPE_KEYS:
+        raise _fail(ctx, f"{key}.type", f"expected one of {list(_SHAPE_KEYS)}", kind)
+    allowed = _SHAPE_KEYS[kind]
+    required = tuple(k for k in allowed if k != "scale")
+    d = _check_keys(ctx, key, value, allowed, required)
+    if kind == "box":
+        return Box(tuple(float(v) for v in _vector(ctx, f"{key}.size", d["size"], 3, positive=True)))
+    if kind == "cylinder":
+        return Cylinder(
+            radius=_number(ctx, f"{key}.radius", d["radius"], positive=True),
+            length=_number(ctx, f"{key}.length", d["length"], positive=True),
+        )
+    if kind == "sphere":
+        return Sphere(radius=_number(ctx, f"{key}.radius", d["radius"], positive=True))
+    file = _string(ctx, f"{key}.file", d["file"])
+    path = Path(file).expanduser()
+    if not path.is_absolute():
+        if base_dir is None:
+            raise _fail(ctx, f"{key}.file", "a relative mesh path needs a scene file to resolve against", file)
+        path = base_dir / path
+    path = path.resolve()
+    if path.suffix.lower() not in MESH_SUFFIXES:
+        raise _fail(ctx, f"{key}.file", f"mesh file type must be one of {list(MESH_SUFFIXES)}", file)
+    if not path.is_file():
+        raise _fail(ctx, f"{key}.file", f"mesh file not found (looked for {path})", file)
+    scale = _number(ctx, f"{key}.scale", d.get("scale", 1.0), positive=True)
+    return MeshShape(path=str(path), scale=scale)
+
+
+def _string_list(ctx: str, key: str, value: Any) -> tuple[str, ...]:
+    if not isinstance(value, (list, tuple)):
+        raise _fail(ctx, key, "expected a list of strings", value)
+    return tuple(_string(ctx, f"{key}[{i}]", v) for i, v in enumerate(value))
+
+
+# --------------------------------------------------------------------------------------------
+# dict <-> Scene
+
+
+def scene_from_dict(
+    d: Mapping, source: str = "<dict>", base_dir: str | Path | None = None, seed: int | None = None
+) -> Scene:
+    """Build a Scene from a scene mapping (the parsed YAML), checking every key.
+
+    Parameters
+    ----------
+    d : the mapping, as in docs/scene_format.md (or as written by :func:`scene_to_dict`).
+    source : file path or label used in error messages and stored as ``Scene.source``.
+    base_dir : folder relative mesh paths resolve against (default: the folder of ``source``
+        when it is an existing file).
+    seed : stored on the scene when the mapping has no ``seed`` key.
+
+    Raises ProblemError naming ``source``, the key path and the value on any bad entry. Joint
+    limits and collisions are not checked here (no robot model needed): see
+    :func:`check_scene_states`.
+    """
+    ctx = str(source)
+    if base_dir is None and Path(ctx).is_file():
+        base_dir = Path(ctx).resolve().parent
+    base = Path(base_dir) if base_dir is not None else None
+    d = _check_keys(ctx, "", d, _TOP_KEYS, required=("robot", "start", "goal"))
+
+    robot = d["robot"]
+    if robot not in ("franka", "car"):
+        raise _fail(ctx, "robot", "expected 'franka' or 'car'", robot)
+    n = 7 if robot == "franka" else 3
+    start = _vector(ctx, "start", d["start"], n)
+    goal = _parse_goal(ctx, d["goal"], n)
+
+    obstacles = []
+    seen: dict[str, int] = {}
+    raw_obstacles = d.get("obstacles") or []
+    if not isinstance(raw_obstacles, (list, tuple)):
+        raise _fail(ctx, "obstacles", "expected a list of obstacles", raw_obstacles)
+    for i, raw in enumerate(raw_obstacles):
+        key = f"obstacles[{i}]"
+        o = _check_keys(ctx, key, raw, _OBSTACLE_KEYS, required=("id", "shape"))
+        oid = o["id"]
+        if isinstance(oid, (int, float)) and not isinstance(oid, bool):
+            oid = str(oid)
+        oid = _string(ctx, f"{key}.id", oid)
+        if oid in seen:
+            raise _fail(ctx, f"{key}.id", f"duplicate obstacle id (also obstacles[{seen[oid]}])", oid)
+        seen[oid] = i
+        shape = parse_shape(ctx, f"{key}.shape", o["shape"], base)
+        obstacles.append(Obstacle(id=oid, shape=shape, pose=parse_pose(ctx, f"{key}.pose", o.get("pose"))))
+
+    attached = None
+    if d.get("attached") is not None:
+        attached = _parse_attached(ctx, d["attached"], robot, base, set(seen))
+
+    safe_distance = _number(ctx, "safe_distance", d.get("safe_distance", 0.005), nonneg=True)
+    finger = _number(ctx, "finger_opening", d.get("finger_opening", 0.04), nonneg=True)
+    if robot == "franka" and finger > FRANKA_FINGER_MAX:
+        raise _fail(ctx, "finger_opening", f"a Franka finger opens at most {FRANKA_FINGER_MAX} m", finger)
+    car_size = tuple(float(v) for v in _vector(ctx, "car_size", d.get("car_size", [0.4, 0.2, 0.1]), 3, positive=True))
+    planner = d.get("planner") or {}
+    if not isinstance(planner, Mapping) or not all(isinstance(k, str) for k in planner):
+        raise _fail(ctx, "planner", "expected a mapping of settings names to values", planner)
+    name = d.get("name", "")
+    if not isinstance(name, str):
+        raise _fail(ctx, "name", "expected a string", name)
+    file_seed = d.get("seed", seed)
+    if file_seed is not None and (not isinstance(file_seed, (int, np.integer)) or isinstance(file_seed, bool)):
+        raise _fail(ctx, "seed", "expected an integer or null", file_seed)
+    if not name and Path(ctx).suffix in (".yaml", ".yml"):
+        name = Path(ctx).stem
+    return Scene(
+        robot=robot,
+        start=start,
+        goal=goal,
+        obstacles=tuple(obstacles),
+        attached=attached,
+        safe_distance=safe_distance,
+        finger_opening=finger,
+        car_size=car_size,
+        planner=copy.deepcopy(dict(planner)),
+        name=name,
+        source=ctx,
+        seed=None if file_seed is None else int(file_seed),
+    )
+
+
+def _parse_goal(ctx: str, value: Any, n: int):
+    if isinstance(value, (list, tuple)):
+        return _vector(ctx, "goal", value, n)
+    if not isinstance(value, Mapping):
+        raise _fail(ctx, "goal", f"expected a list of {n} joint values or a pose-goal mapping", value)
+    d = _check_keys(ctx, "goal", value, _POSE_GOAL_KEYS, required=("pose",))
+    kwargs = {}
+    if "frame" in d:
+        kwargs["frame"] = _string(ctx, "goal.frame", d["frame"])
+    for w in ("position_weight", "orientation_weight"):
+        if w in d:
+            kwargs[w] = _number(ctx, f"goal.{w}", d[w], nonneg=True)
+    return PoseGoal(pose=parse_pose(ctx, "goal.pose", d["pose"]), **kwargs)
+
+
+def _parse_attached(ctx: str, value: Any, robot: str, base: Path | None, obstacle_ids: set[str]):
+    d = _check_keys(ctx, "attached", value, _ATTACHED_KEYS, required=("shape",))
+    aid = _string(ctx, "attached.id", d.get("id", "attached"))
+    if aid in obstacle_ids:
+        raise _fail(ctx, "attached.id", "the attached object's id is also an obstacle id", aid)
+    link = _string(ctx, "attached.link", d.get("link", "panda_hand"))
+    touch = _string_list(ctx, "attached.touch_links", d.get("touch_links", []))
+    if robot == "franka":
+        if link not in FRANKA_LINKS:
+            raise _fail(ctx, "attached.link", f"expected a Franka link, one of {list(FRANKA_LINKS)}", link)
+        for i, t in enumerate(touch):
+            if t not in FRANKA_LINKS:
+                raise _fail(ctx, f"attached.touch_links[{i}]", "expected a Franka link", t)
+    return AttachedObject(
+        id=aid,
+        shape=parse_shape(ctx, "attached.shape", d["shape"], base),
+        link=link,
+        pose=parse_pose(ctx, "attached.pose", d.get("pose")),
+        touch_links=touch,
+    )
+
+
+def _plain(value: Any) -> Any:
+    """numpy scalars/arrays and tuples -> plain Python, for YAML and JSON."""
+    if isinstance(value, np.ndarray):
+        return [_plain(v) for v in value.tolist()]
+    if isinstance(value, (np.floating, np.integer, np.bool_)):
+        return value.item()
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+def pose_to_dict(X: np.ndarray) -> dict:
+    """(4, 4) -> {position, quaternion} (quaternion [x, y, z, w], w >= 0)."""
+    X = np.asarray(X, dtype=float)
+    return {
+        "position": [float(v) for v in X[:3, 3]],
+        "quaternion": [float(v) for v in matrix_to_quaternion(X[:3, :3])],
+    }
+
+
+def shape_to_dict(shape, scene: Scene | None = None) -> dict:
+    """Model shape -> shape mapping; mesh paths become absolute (resolved against the scene)."""
+    if isinstance(shape, Box):
+        return {"type": "box", "size": [float(v) for v in shape.size]}
+    if isinstance(shape, Cylinder):
+        return {"type": "cylinder", "radius": float(shape.radius), "length": float(shape.length)}
+    if isinstance(shape, Sphere):
+        return {"type": "sphere", "radius": float(shape.radius)}
+    if isinstance(shape, MeshShape):
+        path = scene.resolve(shape.path) if scene is not None else Path(shape.path).expanduser()
+        return {"type": "mesh", "file": str(Path(path).resolve()), "scale": float(shape.scale)}
+    raise ProblemError(f"unknown shape type {type(shape).__name__}; expected Box, Cylinder, Sphere or MeshShape")
+
+
+def scene_to_dict(scene: Scene) -> dict:
+    """Scene -> plain mapping in the YAML scene format (JSON-serialisable).
+
+    Complete: every field is written, mesh files by absolute path, poses as position plus
+    quaternion. ``scene_from_dict(scene_to_dict(s))`` equals ``s`` up to float rounding (~1e-16).
+    """
+    if isinstance(scene.goal, PoseGoal):
+        goal: Any = {
+            "pose": pose_to_dict(scene.goal.pose),
+            "frame": scene.goal.frame,
+            "position_weight": float(scene.goal.position_weight),
+            "orientation_weight": float(scene.goal.orientation_weight),
+        }
+    else:
+        goal = [float(v) for v in scene.goal]
+    out: dict[str, Any] = {
+        "name": scene.name,
+        "robot": scene.robot,
+        "start": [float(v) for v in scene.start],
+        "goal": goal,
+        "safe_distance": float(scene.safe_distance),
+        "finger_opening": float(scene.finger_opening),
+        "car_size": [float(v) for v in scene.car_size],
+        "obstacles": [
+            {"id": o.id, "shape": shape_to_dict(o.shape, scene), "pose": pose_to_dict(o.pose)}
+            for o in scene.obstacles
+        ],
+    }
+    if scene.attached is not None:
+        a = scene.attached
+        out["attached"] = {
+            "id": a.id,
+            "shape": shape_to_dict(a.shape, scene),
+            "link": a.link,
+            "pose": pose_to_dict(a.pose),
+            "touch_links": list(a.touch_links),
+        }
+    out["planner"] = _plain(copy.deepcopy(dict(scene.planner)))
+    out["seed"] = scene.seed
+    return out
+
+
+def load_yaml(path: str | Path, *, seed: int | None = None, check_states: bool = True) -> Scene:
+    """Read and check a YAML scene file (see docs/scene_format.md).
+
+    ``check_states`` also checks start and goal against the robot's joint limits and for
+    collision (needs ccdrake.robots / ccdrake.validate, hence pydrake; skipped while they are
+    not installed).
+    """
+    path = Path(path).expanduser()
+    data = read_yaml(path)
+    source = str(path.resolve())
+    if data is None:
+        raise ProblemError(f"{source}: the file is empty; expected a scene mapping")
+    scene = scene_from_dict(data, source=source, base_dir=path.resolve().parent, seed=seed)
+    if check_states:
+        check_scene_states(scene)
+    return scene
+
+
+def dump(scene: Scene, path: str | Path) -> Path:
+    """Write ``scene`` as a YAML scene file that :func:`load_yaml` reads back. Returns the path."""
+    path = Path(path).expanduser()
+    text = yaml.safe_dump(scene_to_dict(scene), sort_keys=False, default_flow_style=None, width=100)
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ProblemError(f"{path}: cannot write the scene file ({exc.strerror})") from exc
+    return path
+
+
+# --------------------------------------------------------------------------------------------
+# Checks that need the robot model (lazy: pydrake only here)
+
+
+def _optional(module: str, attr: str):
+    """``module.attr`` if that module exists and defines it, else None (logged once per call).
+
+    Only a missing ccdrake module is tolerated; an ImportError inside it propagates.
+    """
+    try:
+        mod = importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        if exc.name and (exc.name == module or module.startswith(exc.name + ".")):
+            logger.debug("%s is not available; skipping the checks that need it", module)
+            return None
+        raise
+    fn = getattr(mod, attr, None)
+    if fn is None:
+        logger.debug("%s has no %s; skipping the checks that need it", module, attr)
+    return fn
+
+
+def _describe(report: Any) -> tuple[bool, str]:
+    """(ok, description) from what ``ccdrake.validate.check_state`` returns.
+
+    Accepted: a bool; or an object (or mapping) with a truthiness flag among ``ok``, ``valid``,
+    ``is_valid``, ``success``, ``collision_free`` and a text among ``message``, ``reason``,
+    ``summary`` or a ``contacts`` / ``collisions`` list.
+    """
+    if isinstance(report, (bool, np.bool_)):
+        return bool(report), ""
+    get = report.get if isinstance(report, Mapping) else (lambda k, d=None: getattr(report, k, d))
+    ok = None
+    for flag in ("ok", "valid", "is_valid", "success", "collision_free"):
+        v = get(flag)
+        if v is not None:
+            ok = bool(v() if callable(v) else v)
+            break
+    if ok is None:
+        ok = bool(report)
+    text = ""
+    for k in ("message", "reason", "summary"):
+        v = get(k)
+        if v:
+            text = str(v() if callable(v) else v)
+            break
+    if not text:
+        contacts = get("contacts") or get("collisions")
+        if contacts:
+            text = "; ".join(str(c) for c in list(contacts)[:5])
+    if not text and not ok:
+        text = str(report)
+    return ok, text
+
+
+def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
+    """What is wrong with the scene's start and goal: joint limits, then collisions.
+
+    Returns one message per problem (empty when both are valid or when the robot model and
+    validator are not installed yet). A PoseGoal has no configuration to check.
+    """
+    problems: list[str] = []
+    states = [("start", scene.start)]
+    if not isinstance(scene.goal, PoseGoal):
+        states.append(("goal", scene.goal))
+    build_robot = _optional("ccdrake.robots", "build_robot")
+    if build_robot is not None:
+        robot = build_robot(scene)
+        lower = np.asarray(robot.lower, dtype=float).reshape(-1)
+        upper = np.asarray(robot.upper, dtype=float).reshape(-1)
+        if lower.shape == upper.shape == (scene.n_dof,):
+            for label, q in states:
+                bad = np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9))
+                for j in bad:
+                    problems.append(
+                        f"key '{label}': joint {j + 1} = {q[j]:.6g} is outside its limits "
+                        f"[{lower[j]:.6g}, {upper[j]:.6g}]"
+                    )
+        else:
+            logger.warning(
+                "robot model limits have shape %s/%s, expected (%d,); limits not checked",
+                lower.shape, upper.shape, scene.n_dof,
+            )
+    if collisions:
+        check_state = _optional("ccdrake.validate", "check_state")
+        if check_state is not None:
+            for label, q in states:
+                ok, text = _describe(check_state(scene, q))
+                if not ok:
+                    problems.append(f"key '{label}': the configuration {_show(q.tolist())} is in collision: {text}")
+    return problems
+
+
+def check_scene_states(scene: Scene, *, collisions: bool = True) -> None:
+    """Raise ProblemError naming the scene file if :func:`state_problems` finds anything."""
+    problems = state_problems(scene, collisions=collisions)
+    if problems:
+        raise ProblemError(f"{scene.source or scene.name}: " + "; ".join(problems))

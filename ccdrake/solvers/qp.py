@@ -1,0 +1,270 @@
+"""Containers of the convex QP that :mod:`ccdrake.solvers.admm` solves.
+
+The problem form (the OSQP form) is::
+
+    minimize    1/2 x' P x + q' x
+    subject to  l <= A x <= u
+
+with ``P`` (n, n) symmetric positive semidefinite, ``A`` (m, n), ``l``/``u`` (m,) where
+``l_i == u_i`` marks an equality row and ``+-inf`` a missing side. Bounds on variables are
+identity rows of ``A``.
+
+`QPProblem` normalises the input once (sparse CSC, float64, shapes, NaN), can check a candidate
+solution on its own (`objective`, `primal_residual`, `dual_residual`) and saves to / loads from
+``.npz`` so that QPs recorded from real SQP iterations can become regression tests.
+"""
+
+from __future__ import annotations
+
+import enum
+import os
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.sparse as sp
+
+from ccdrake.errors import ProblemError
+
+__all__ = ["QPProblem", "QPResult", "QPStatus", "make_path_qp"]
+
+
+def _as_sparse(name: str, M: Any, shape: tuple[int, int]) -> sp.csc_matrix:
+    """Return ``M`` as a float64 CSC matrix of ``shape``; raise ProblemError otherwise."""
+    if M is None:
+        return sp.csc_matrix(shape, dtype=np.float64)
+    if sp.issparse(M):
+        out = sp.csc_matrix(M, dtype=np.float64)
+    else:
+        arr = np.asarray(M, dtype=np.float64)
+        if arr.ndim != 2:
+            raise ProblemError(f"{name} must be a 2-D matrix of shape {shape}; got ndim={arr.ndim}")
+        out = sp.csc_matrix(arr)
+    if out.shape != shape:
+        raise ProblemError(f"{name} must have shape {shape}; got shape {out.shape}")
+    if not np.all(np.isfinite(out.data)):
+        raise ProblemError(f"{name} must have finite entries; got NaN or inf")
+    out.sum_duplicates()
+    out.sort_indices()
+    return out
+
+
+def _as_vector(name: str, v: Any, size: int, fill: float, allow_inf: bool) -> np.ndarray:
+    """Return ``v`` as a float64 (size,) vector (``fill`` if None); raise ProblemError otherwise."""
+    if v is None:
+        return np.full(size, fill, dtype=np.float64)
+    arr = np.asarray(v, dtype=np.float64).reshape(-1) if np.ndim(v) <= 1 else None
+    if arr is None or arr.size != size:
+        got = np.shape(v)
+        raise ProblemError(f"{name} must have .size = {size}. Got shape {got} instead.")
+    if np.any(np.isnan(arr)):
+        raise ProblemError(f"{name} must not contain NaN; got NaN at {np.flatnonzero(np.isnan(arr))[:5]}")
+    if not allow_inf and not np.all(np.isfinite(arr)):
+        raise ProblemError(f"{name} must be finite; got inf")
+    return arr.copy()
+
+
+@dataclass(eq=False)
+class QPProblem:
+    """A convex QP ``min 1/2 x'Px + q'x  s.t.  l <= A x <= u``, validated on construction.
+
+    Attributes
+    ----------
+    P : (n, n) scipy.sparse.csc_matrix
+        Symmetric PSD cost Hessian (dense input is converted; the upper and lower triangles are
+        both stored, asymmetric input is symmetrised as (P + P') / 2).
+    q : (n,) float array
+        Linear cost.
+    A : (m, n) scipy.sparse.csc_matrix
+        Constraint matrix (may have m = 0 rows).
+    l, u : (m,) float arrays
+        Lower and upper bounds, ``-inf``/``+inf`` allowed, ``l <= u`` required.
+    """
+
+    P: Any
+    q: Any
+    A: Any = None
+    l: Any = None
+    u: Any = None
+
+    def __post_init__(self) -> None:
+        q = np.asarray(self.q, dtype=np.float64).reshape(-1) if self.q is not None else None
+        if q is None:
+            raise ProblemError("q must be given (a (n,) vector); got None")
+        n = q.size
+        self.q = _as_vector("q", q, n, 0.0, allow_inf=False)
+        P = _as_sparse("P", self.P, (n, n))
+        if (abs(P - P.T) > 1e-12 * (1.0 + abs(P).max() if P.nnz else 1.0)).nnz:
+            P = (P + P.T) * 0.5
+        self.P = sp.csc_matrix(P)
+        if self.A is None:
+            m = 0 if self.l is None else np.size(self.l)
+        else:
+            m = self.A.shape[0] if hasattr(self.A, "shape") else np.shape(self.A)[0]
+        self.A = _as_sparse("A", self.A, (m, n))
+        self.l = _as_vector("l", self.l, m, -np.inf, allow_inf=True)
+        self.u = _as_vector("u", self.u, m, np.inf, allow_inf=True)
+        bad = np.flatnonzero(self.l > self.u)
+        if bad.size:
+            i = int(bad[0])
+            raise ProblemError(
+                f"l <= u is required on every row; got l[{i}] = {self.l[i]} > u[{i}] = {self.u[i]}"
+            )
+
+    @property
+    def n(self) -> int:
+        """Number of variables."""
+        return self.q.size
+
+    @property
+    def m(self) -> int:
+        """Number of constraint rows."""
+        return self.l.size
+
+    def objective(self, x: np.ndarray) -> float:
+        """``1/2 x'Px + q'x`` at ``x`` (n,)."""
+        return float(0.5 * x @ (self.P @ x) + self.q @ x)
+
+    def primal_residual(self, x: np.ndarray) -> float:
+        """Infinity norm of the violation of ``l <= A x <= u`` at ``x`` (0 when feasible)."""
+        if self.m == 0:
+            return 0.0
+        Ax = self.A @ x
+        return float(np.max(np.maximum(self.l - Ax, 0.0) + np.maximum(Ax - self.u, 0.0)))
+
+    def dual_residual(self, x: np.ndarray, y: np.ndarray) -> float:
+        """Infinity norm of the stationarity residual ``P x + q + A' y``."""
+        r = self.P @ x + self.q + self.A.T @ y
+        return float(np.max(np.abs(r))) if r.size else 0.0
+
+    def save(self, path: str | os.PathLike) -> None:
+        """Write the problem to ``path`` (.npz, sparse matrices as CSC triplets)."""
+        np.savez(
+            path,
+            n=self.n,
+            m=self.m,
+            P_data=self.P.data, P_indices=self.P.indices, P_indptr=self.P.indptr,
+            A_data=self.A.data, A_indices=self.A.indices, A_indptr=self.A.indptr,
+            q=self.q, l=self.l, u=self.u,
+        )
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> QPProblem:
+        """Read a problem written by `save` (raises ProblemError on a missing key)."""
+        with np.load(path) as f:
+            missing = {"n", "m", "P_data", "A_data", "q", "l", "u"} - set(f.files)
+            if missing:
+                raise ProblemError(f"{path} is not a QPProblem file: missing keys {sorted(missing)}")
+            n, m = int(f["n"]), int(f["m"])
+            P = sp.csc_matrix((f["P_data"], f["P_indices"], f["P_indptr"]), shape=(n, n))
+            A = sp.csc_matrix((f["A_data"], f["A_indices"], f["A_indptr"]), shape=(m, n))
+            return cls(P=P, q=f["q"], A=A, l=f["l"], u=f["u"])
+
+
+class QPStatus(enum.Enum):
+    """Outcome of a QP solve (OSQP's statuses, trimmed)."""
+
+    SOLVED = "solved"
+    """Primal and dual residuals below eps_abs + eps_rel * scale."""
+    SOLVED_INACCURATE = "solved_inaccurate"
+    """Iteration limit hit, residuals below 10x the tolerances."""
+    PRIMAL_INFEASIBLE = "primal_infeasible"
+    """A certificate y with A'y ~ 0 and u'y+ + l'y- < 0 was found (`QPResult.prim_inf_cert`)."""
+    DUAL_INFEASIBLE = "dual_infeasible"
+    """Unbounded below: a direction dx with P dx ~ 0, q'dx < 0, A dx in the recession cone."""
+    MAX_ITER = "max_iter"
+    """Iteration limit hit with residuals above 10x the tolerances."""
+    NON_CONVEX = "non_convex"
+    """P + sigma I + A'RA is not positive definite: P is not PSD."""
+
+    @property
+    def success(self) -> bool:
+        """True for SOLVED only (SOLVED_INACCURATE is a usable but unconverged iterate)."""
+        return self is QPStatus.SOLVED
+
+
+@dataclass
+class QPResult:
+    """Solution of a QP with its certificates and statistics (all in unscaled units).
+
+    ``x`` (n,) primal, ``y`` (m,) duals (OSQP sign: y_i > 0 when the upper bound is active,
+    y_i < 0 when the lower one is), ``z`` (m,) = projection of A x on [l, u].
+    ``prim_inf_cert`` (m,) / ``dual_inf_cert`` (n,) are set only with the matching status.
+    Times in seconds; ``rho`` is the final scalar step size (inequality rows).
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    z: np.ndarray
+    status: QPStatus
+    iterations: int
+    obj_val: float
+    prim_res: float
+    dual_res: float
+    rho: float
+    prim_inf_cert: np.ndarray | None = None
+    dual_inf_cert: np.ndarray | None = None
+    setup_time: float = 0.0
+    solve_time: float = 0.0
+    polished: bool = False
+    linear_solver: str = ""
+    rho_updates: int = 0
+    extras: dict = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        """True when ``status`` is SOLVED."""
+        return self.status.success
+
+
+def make_path_qp(T: int = 32, n: int = 7, n_collision: int = 100, seed: int = 0,
+                 smooth_weight: float = 1.0, prox_weight: float = 1e-2) -> QPProblem:
+    """A synthetic QP shaped like one SQP step of the path problem (eq. 8), for tests/benchmarks.
+
+    Variables: T waypoints x n joints stacked waypoint-major (x[t*n + j]). Cost:
+    ``smooth_weight * sum_t ||X_{t+1} - X_t||^2 + prox_weight * ||X - X_ref||^2`` (block
+    tridiagonal P). Rows: start and goal fixed (2n equalities), ``n_collision`` linearised
+    collision rows ``g . X_t >= b`` each on one random interior waypoint, and joint limits as
+    identity rows. ``b`` is drawn so that a bumped path is feasible while the straight line
+    (the unconstrained optimum) is not, so many rows are active at the solution.
+    """
+    if T < 3 or n < 1 or n_collision < 0:
+        raise ProblemError(f"make_path_qp needs T >= 3, n >= 1, n_collision >= 0; "
+                           f"got T={T}, n={n}, n_collision={n_collision}")
+    rng = np.random.default_rng(seed)
+    N = T * n
+    # Smoothness: D' D with D the (T-1) x T first difference, kron identity(n).
+    Dt = sp.diags([-np.ones(T - 1), np.ones(T - 1)], [0, 1], shape=(T - 1, T))
+    L = sp.kron(Dt.T @ Dt, sp.eye(n))
+    P = sp.csc_matrix(2.0 * smooth_weight * L + 2.0 * prox_weight * sp.eye(N))
+    start, goal = rng.uniform(-1, 1, n), rng.uniform(-1, 1, n)
+    s = np.linspace(0.0, 1.0, T)[:, None]
+    line = (1 - s) * start + s * goal
+    bump = np.sin(np.pi * s) * rng.uniform(-0.6, 0.6, n)
+    feas = line + bump
+    x_ref = (line + 0.5 * bump).reshape(-1)
+    q = -2.0 * prox_weight * x_ref
+    rows, cols, vals, lo, hi = [], [], [], [], []
+    # Start and goal equalities.
+    for k, (t, val) in enumerate(((0, start), (T - 1, goal))):
+        rows.append(np.arange(n) + k * n), cols.append(t * n + np.arange(n)), vals.append(np.ones(n))
+        lo.append(val), hi.append(val)
+    m = 2 * n
+    # Collision rows g . X_t >= b, each on one interior waypoint.
+    ts = rng.integers(1, T - 1, n_collision)
+    g = rng.standard_normal((n_collision, n))
+    g /= np.linalg.norm(g, axis=1, keepdims=True)
+    g *= np.sign(np.einsum("ij,ij->i", g, bump[ts]) + 1e-12)[:, None]  # push along the bump
+    b = np.einsum("ij,ij->i", g, feas[ts]) - rng.uniform(0.0, 0.05, n_collision)
+    rows.append(np.repeat(np.arange(n_collision) + m, n))
+    cols.append((ts[:, None] * n + np.arange(n)).reshape(-1)), vals.append(g.reshape(-1))
+    lo.append(b), hi.append(np.full(n_collision, np.inf))
+    m += n_collision
+    # Joint limits.
+    lim = np.maximum(np.abs(feas).max(axis=0), np.abs(line).max(axis=0)) + 0.3
+    rows.append(np.arange(N) + m), cols.append(np.arange(N)), vals.append(np.ones(N))
+    lo.append(np.tile(-lim, T)), hi.append(np.tile(lim, T))
+    m += N
+    A = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(m, N))
+    return QPProblem(P=P, q=q, A=A, l=np.concatenate(lo), u=np.concatenate(hi))
