@@ -115,9 +115,6 @@ def format_decomposition(mesh: str, objects, seq, seconds: float) -> str:
 class _StderrHandler(logging.StreamHandler):
     """Writes to whatever ``sys.stderr`` is at emit time (pytest swaps it per test)."""
 
-    def __init__(self) -> None:
-        super().__init__()
-
     @property
     def stream(self):  # type: ignore[override]
         return sys.stderr
@@ -127,16 +124,22 @@ class _StderrHandler(logging.StreamHandler):
         pass
 
 
-def _configure_logging(verbose: bool) -> None:
+def _configure_logging(verbose: bool) -> Callable[[], None]:
+    """Route ccdrake's log to stderr (DEBUG when verbose, else WARNING); returns the undo."""
     log = logging.getLogger("ccdrake")
-    handler = next((h for h in log.handlers if isinstance(h, _StderrHandler)), None)
-    if handler is None:
-        handler = _StderrHandler()
-        handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
-        log.addHandler(handler)
-    level = logging.DEBUG if verbose else logging.WARNING
-    handler.setLevel(level)
-    log.setLevel(level)
+    handler = _StderrHandler()
+    handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+    handler.setLevel(logging.DEBUG if verbose else logging.WARNING)
+    old_level = log.level
+    log.addHandler(handler)
+    if verbose:
+        log.setLevel(logging.DEBUG)
+
+    def undo() -> None:  # main() may run many times in one process (tests, notebooks)
+        log.removeHandler(handler)
+        log.setLevel(old_level)
+
+    return undo
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -166,10 +169,12 @@ def main(argv: list[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version, usage errors: keep main() returning
         return exc.code if isinstance(exc.code, int) else (EXIT_OK if exc.code is None else 2)
-    _configure_logging(args.verbose)
+    undo_logging = _configure_logging(args.verbose)
     try:
         return int(args._run(args))
     except CcdrakeError as exc:
         message = " ".join(str(exc).split())
         print(f"ccdrake {args.command}: error: {message}", file=sys.stderr)
         return EXIT_INPUT
+    finally:
+        undo_logging()

@@ -188,7 +188,7 @@ def normalize_edges(graph, n_objects: int) -> np.ndarray:
 
 
 def adjacency(edges, n_objects: int) -> sparse.csr_matrix:
-    """Symmetric (n, n) CSR int8 adjacency matrix of an edge list or adjacency (see normalize_edges)."""
+    """Symmetric (n, n) CSR int8 adjacency of an edge list or adjacency (see normalize_edges)."""
     e = normalize_edges(edges, n_objects)
     data = np.ones(2 * len(e), dtype=np.int8)
     rows = np.concatenate([e[:, 0], e[:, 1]])
@@ -330,7 +330,7 @@ def leaf_sequence(
             take = take[:max_leaf_set_size]
         if take.size == 0:  # Line 14: |V^l_k| = 0
             break
-        parent.update(zip(take.tolist(), nb_sum[take].tolist()))
+        parent.update(zip(take.tolist(), nb_sum[take].tolist(), strict=True))
         alive[take] = False  # Line 12
         removed.append(take)
 
@@ -344,6 +344,8 @@ def leaf_sequence(
     )
     log.info(
         "Algorithm 1: %d objects -> V_init %d, %d leaf sets",
-        n, len(seq.initial), seq.n_leaf_sets,
+        n,
+        len(seq.initial),
+        seq.n_leaf_sets,
     )
     return seq

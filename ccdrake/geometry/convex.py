@@ -66,6 +66,7 @@ class ConvexObject:
     offsets: np.ndarray
     edges: np.ndarray
     name: str = ""
+    edge_planes: np.ndarray | None = field(default=None, repr=False)
     _center: np.ndarray = field(init=False, repr=False)
     _offsets_c: np.ndarray = field(init=False, repr=False)
     _edge_a: np.ndarray = field(init=False, repr=False)
@@ -148,8 +149,8 @@ class ConvexObject:
         offsets /= counts
         # Recompute offsets from vertices so that every vertex satisfies every plane exactly.
         offsets = np.max(vertices @ normals.T, axis=0)
-        edges = _true_edges(faces, plane_of)
-        return cls(vertices, faces, normals, offsets, edges, name)
+        edges, edge_planes = _true_edges(faces, plane_of)
+        return cls(vertices, faces, normals, offsets, edges, name, edge_planes)
 
     def transformed(self, rotation, translation, name: str | None = None) -> ConvexObject:
         """The object moved rigidly: ``x -> rotation @ x + translation``."""
@@ -163,6 +164,7 @@ class ConvexObject:
             self.offsets + normals @ p,
             self.edges.copy(),
             self.name if name is None else name,
+            self.edge_planes,
         )
 
     # ------------------------------------------------------------------ queries
@@ -301,21 +303,34 @@ def _true_edges(faces: np.ndarray, plane_of: np.ndarray) -> np.ndarray:
     first, second = key[0::2], key[1::2]
     if first.shape != second.shape or np.any(first != second):  # pragma: no cover
         raise ProblemError("hull triangulation is not a closed 2-manifold")
-    distinct = plane_of[tri[0::2]] != plane_of[tri[1::2]]
-    return np.ascontiguousarray(first[distinct])
+    pa, pb = plane_of[tri[0::2]], plane_of[tri[1::2]]
+    distinct = pa != pb
+    return np.ascontiguousarray(first[distinct]), np.stack([pa[distinct], pb[distinct]], axis=1)
 
 
 def _plane_edge_table(obj: ConvexObject) -> np.ndarray:
-    """(P, K) edge indices bounding each plane's polygon, padded by repeating the first one."""
-    ev = obj.vertices[obj.edges]  # (E, 2, 3)
-    on = np.abs(np.einsum("ekj,pj->pek", ev, obj.normals) - obj.offsets[:, None, None])
-    scale = max(float(np.ptp(obj.vertices, axis=0).max()), 1e-12)
-    member = np.all(on <= 1e-9 * scale, axis=2)  # (P, E): both endpoints on the plane
-    k = max(int(member.sum(axis=1).max()), 1)
-    table = np.zeros((len(obj.normals), k), dtype=np.int64)
-    for p in range(len(obj.normals)):  # construction only, once per object
-        idx = np.flatnonzero(member[p])
-        if idx.size == 0:
-            idx = np.array([0])
-        table[p] = np.resize(idx, k)
+    """(P, K) edge indices bounding each plane's polygon, padded by repeating the first one.
+
+    From the hull adjacency (each true edge separates two planes) when known, else by testing
+    the endpoints against every plane; grouped by a sort, with no per-plane loop.
+    """
+    P, E = len(obj.normals), len(obj.edges)
+    if obj.edge_planes is not None:
+        pe = np.repeat(np.arange(E), obj.edge_planes.shape[1])
+        pp = obj.edge_planes.reshape(-1)
+    else:  # built without adjacency: test both endpoints against every plane
+        ev = obj.vertices[obj.edges]
+        scale = max(float(np.ptp(obj.vertices, axis=0).max()), 1e-12)
+        on = np.abs(np.einsum("ekj,pj->epk", ev, obj.normals) - obj.offsets[None, :, None])
+        pe, pp = np.nonzero(np.all(on <= 1e-9 * scale, axis=2))
+    order = np.lexsort((pe, pp))
+    pe, pp = pe[order], pp[order]
+    counts = np.bincount(pp, minlength=P)
+    k = max(int(counts.max()), 1)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    slot = np.arange(pp.size) - start[pp]
+    table = np.full((P, k), -1, dtype=np.int64)
+    table[pp, slot] = pe
+    first = np.where(counts > 0, table[:, 0], 0)
+    table = np.where(table < 0, first[:, None], table)
     return table

@@ -1,4 +1,4 @@
-"""Obstacles -> convex objects: the decomposition V_tot = {v_1, ..., v_nt} of the paper (Sec. III-A).
+"""Obstacles -> convex objects: the decomposition V_tot = {v_1, ..., v_nt} of the paper (Sec. II).
 
 Primitives become one polytope each. A box is exact; a cylinder and a sphere are replaced by
 polytopes that CONTAIN them (a circumscribed prism, a circumscribed icosphere), so a path that
@@ -60,7 +60,7 @@ __all__ = [
 
 _CACHE_FORMAT = "ccdrake-decomposition-v1"
 _CACHE_SUB = "decompositions"
-_MAX_SPHERE_SUBDIVISIONS = 5  # 10242 vertices; beyond that a sphere costs more than it is worth
+_MAX_SPHERE_SUBDIVISIONS = 4  # 2562 vertices; beyond that a sphere costs more than it is worth
 
 # Fields passed to coacd.run_coacd, in its signature order.
 _COACD_FIELDS = (
@@ -136,8 +136,8 @@ class DecompositionSettings:
         Side faces of the prism circumscribing a cylinder, >= 3. Outward error
         ``radius * (1 / cos(pi / facets) - 1)``: 1.96 % of the radius at 16.
     sphere_subdivisions : int, default 2
-        Subdivisions of the icosphere circumscribing a sphere, 0 to 5 (12, 42, 162, 642, 2562,
-        10242 vertices). Outward error 25.8, 7.05, 1.81, 0.455, 0.114, 0.028 % of the radius.
+        Subdivisions of the icosphere circumscribing a sphere, 0 to 4 (12, 42, 162, 642, 2562
+        vertices). Outward error 25.8, 7.05, 1.81, 0.455, 0.114 % of the radius.
     piece_margin : float, default 0.0
         Metres by which every face plane of a CoACD piece is pushed outward (an exact offset of
         the halfspaces). CoACD's pieces can miss each other by micrometres (seen with small
@@ -200,6 +200,11 @@ class DecompositionSettings:
                    high=_MAX_SPHERE_SUBDIVISIONS)
         _check_real("piece_margin", self.piece_margin, low=0.0)
         _check_real("convex_rtol", self.convex_rtol, low=0.0, high=1.0)
+        # Plain Python values (numpy scalars pass the checks): JSON-able logs and cache keys.
+        for f in dataclasses.fields(self):
+            kind = type(f.default)
+            if kind in (bool, int, float):
+                object.__setattr__(self, f.name, kind(getattr(self, f.name)))
 
     @classmethod
     def from_dict(cls, values: dict[str, Any]) -> DecompositionSettings:
@@ -227,7 +232,6 @@ class DecompositionSettings:
         is True there, SettingsError.
         """
         kwargs = {name: getattr(self, name) for name in _COACD_FIELDS}
-        kwargs["pca"] = bool(self.pca)
         if "real_metric" not in _coacd_parameters():
             if self.real_metric:
                 raise SettingsError(
@@ -309,7 +313,10 @@ def box_polytope(size, pose=None, name: str = "box") -> ConvexObject:
 
     Exact: its 8 corners.
     """
-    s = np.asarray(size, dtype=float).reshape(-1)
+    try:
+        s = np.asarray(size, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        s = np.zeros(0)
     if s.shape != (3,) or not np.all(np.isfinite(s)) or np.any(s <= 0):
         raise ProblemError(f"box {name!r}: size must be 3 positive numbers; got {size!r}")
     corners = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1], indexing="ij")).reshape(3, -1).T
@@ -362,12 +369,13 @@ def _check_int_problem(value, low: int, what: str, high: int | None = None) -> N
 def _unit_icosphere(subdivisions: int) -> tuple[np.ndarray, float, float]:
     """Unit icosphere vertices, min face-plane distance from the centre, max vertex norm."""
     import trimesh
+    from scipy.spatial import ConvexHull
 
     verts = np.asarray(trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0).vertices,
                        dtype=float)
-    hull = ConvexObject.from_points(verts, "icosphere")
     verts.setflags(write=False)
-    return verts, float(hull.offsets.min()), float(np.linalg.norm(hull.vertices, axis=1).max())
+    eq = ConvexHull(verts).equations  # unit n . x + c <= 0 inside: -c is the plane distance
+    return verts, float(-eq[:, 3].max()), float(np.linalg.norm(verts, axis=1).max())
 
 
 def cylinder_containment_error(radius: float, facets: int) -> float:
@@ -411,7 +419,8 @@ def containment_error(shape: Shape, settings: DecompositionSettings | None = Non
             f"(CoACD hulls approximate the mesh within its concavity threshold)"
         )
     raise ProblemError(
-        f"containment_error expects a Box, Cylinder, Sphere or MeshShape; got {type(shape).__name__}"
+        "containment_error expects a Box, Cylinder, Sphere or MeshShape; got "
+        f"{type(shape).__name__}"
     )
 
 
@@ -498,7 +507,8 @@ def load_mesh(path_or_mesh, scale: float = 1.0, *, allow_open: bool = False,
             f"mesh file {where}: inconsistent face winding (neighbouring triangles disagree on "
             f"the outside); fix it (e.g. trimesh.repair.fix_winding)"
         )
-    volume = float(mesh.volume)
+    with np.errstate(invalid="ignore", divide="ignore"):  # trimesh divides by a zero volume
+        volume = float(mesh.volume)
     extent = float(np.ptp(mesh.vertices, axis=0).max())
     if abs(volume) <= 1e-9 * extent**3:
         raise ProblemError(
@@ -622,14 +632,20 @@ def decompose_mesh(path_or_mesh, settings: DecompositionSettings | None = None,
     if use_cache:
         from ccdrake.cache import cache_dir as default_cache_dir
 
-        folder = Path(cache_dir).expanduser() if cache_dir is not None else default_cache_dir(
-            _CACHE_SUB)
-        folder.mkdir(parents=True, exist_ok=True)
         key = _cache_key(mesh.vertices, mesh.faces, settings.coacd_kwargs())
-        file = folder / f"{key}.npz"
-        parts = _cache_load(file, key)
-        if parts is not None:
-            logger.info("decomposition of %s read from cache %s", where, file)
+        try:
+            if cache_dir is None:
+                folder = default_cache_dir(_CACHE_SUB)
+            else:
+                folder = Path(cache_dir).expanduser()
+                folder.mkdir(parents=True, exist_ok=True)
+            file = folder / f"{key}.npz"
+        except (OSError, ProblemError) as exc:  # a cache is an optimisation, never a failure
+            logger.warning("cannot use the cache folder (%s); continuing without", exc)
+        if file is not None:
+            parts = _cache_load(file, key)
+            if parts is not None:
+                logger.info("decomposition of %s read from cache %s", where, file)
     if parts is None:
         parts = _run_coacd(mesh, settings, where)
         if file is not None:

@@ -28,6 +28,8 @@ from typing import Callable
 
 import numpy as np
 
+from ccdrake.geometry.convex import ConvexObject
+
 _SUBSETS = [c for k in (1, 2, 3, 4) for c in combinations(range(4), k)]
 
 
@@ -157,39 +159,98 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
     return PairDistance(dist, pa, pb, normal, iters), inter
 
 
-def _unique_directions(d: np.ndarray) -> np.ndarray:
-    """Unit edge directions with antiparallel duplicates merged, (K, 3)."""
-    d = d / np.linalg.norm(d, axis=1, keepdims=True)
-    flip = (d[:, 0] < 0) | ((d[:, 0] == 0) & ((d[:, 1] < 0) | ((d[:, 1] == 0) & (d[:, 2] < 0))))
-    d[flip] *= -1
-    _, keep = np.unique(np.round(d * 1e9).astype(np.int64), axis=0, return_index=True)
-    return d[np.sort(keep)]
+def _unit_rows(d: np.ndarray) -> np.ndarray:
+    n = np.linalg.norm(d, axis=1, keepdims=True)
+    return d / np.maximum(n, 1e-300)
 
 
-def sat_penetration(va, vb, normals_a, normals_b, edges_a, edges_b) -> PairDistance:
-    """Exact signed distance of overlapping polytopes by the separating-axis theorem.
+def sat_penetration(a: ConvexObject, b: ConvexObject, X_ba: np.ndarray) -> PairDistance:
+    """Exact signed distance of an overlapping pair by the separating-axis theorem.
 
-    One pair at a time (overlaps are rare on a feasible path; the work is vectorized over axes):
-    va (Ka, 3), vb (Kb, 3), normals (Pa, 3)/(Pb, 3) unit face normals, edges (Ea, 2)/(Eb, 2) vertex
-    index pairs. Returns a PairDistance of one row; ``distance`` <= 0 is minus the minimum
-    translation distance, ``normal`` the direction to move A out of B.
+    a, b : the two polytopes, each in its own frame; X_ba (4, 4) places a in b's frame. Results
+    are in b's frame. The signed distance of penetrating convex sets is the maximum over unit
+    axes u of ``min_a u.a - max_b u.b`` and is attained at a face normal of either or at the cross
+    product of an edge of each. Cross products are formed only for edges that can carry the
+    contact: an edge of one body must come within the face-axis depth bound D of the other
+    (after the minimal translation, its translate touches the other body), tested with the
+    1-Lipschitz SDF at its endpoints minus half its length, so the pruning is exact.
+
+    Witness points are chosen on the two contact features with ``p_a - p_b = distance * u``;
+    with that choice ``u . (J(p_a) - J(p_b))`` is the exact gradient of the distance for rigid
+    motions (the envelope theorem over the continuous maximum).
     """
-    da = _unique_directions(va[edges_a[:, 1]] - va[edges_a[:, 0]])
-    db = _unique_directions(vb[edges_b[:, 1]] - vb[edges_b[:, 0]])
-    cross = np.cross(da[:, None, :], db[None, :, :]).reshape(-1, 3)
-    cn = np.linalg.norm(cross, axis=1)
-    cross = cross[cn > 1e-9] / cn[cn > 1e-9, None]
-    axes = np.concatenate([normals_a, normals_b, cross])
-    axes = np.concatenate([axes, -axes])
-    pa = va @ axes.T  # (Ka, K)
-    pb = vb @ axes.T
-    sep = pa.min(axis=0) - pb.max(axis=0)  # A beyond B along the axis
-    k = int(np.argmax(sep))
-    u = axes[k]
-    wa = va[np.argmin(pa[:, k])]
-    return PairDistance(
-        np.array([sep[k]]), wa[None], (wa - sep[k] * u)[None], u[None], np.array([0])
-    )
+    R, t = X_ba[:3, :3], X_ba[:3, 3]
+    va = a.vertices @ R.T + t
+    vb = b.vertices
+    na = a.normals @ R.T
+    face_axes = np.concatenate([na, b.normals])
+    pa = va @ face_axes.T
+    pb = vb @ face_axes.T
+    sep_f = pa.min(axis=0) - pb.max(axis=0)
+    # Both orientations of every axis are candidates; face normals as outward of b, or of a:
+    # for a's normal n, separation along -n means a beyond b on the -n side.
+    sep_neg = (-pa).min(axis=0) - (-pb).max(axis=0)
+    axes = np.concatenate([face_axes, -face_axes])
+    seps = np.concatenate([sep_f, sep_neg])
+    k = int(np.argmax(seps))
+    best_sep, best_u, best_kind = float(seps[k]), axes[k], ("a" if k % len(face_axes) < len(na) else "b")
+    depth = max(-best_sep, 0.0)
+    # Edge-edge axes from edges that can carry the contact.
+    ea0, ea1 = va[a.edges[:, 0]], va[a.edges[:, 1]]
+    eb0, eb1 = vb[b.edges[:, 0]], vb[b.edges[:, 1]]
+    la = np.linalg.norm(ea1 - ea0, axis=1)
+    lb = np.linalg.norm(eb1 - eb0, axis=1)
+    sa = b.signed_distance(np.concatenate([ea0, ea1])).reshape(2, -1).min(axis=0)
+    Xab = np.linalg.inv(X_ba)
+    eb_in_a = np.concatenate([eb0, eb1]) @ Xab[:3, :3].T + Xab[:3, 3]
+    sb = a.signed_distance(eb_in_a).reshape(2, -1).min(axis=0)
+    ca = np.flatnonzero(sa - 0.5 * la <= depth + 1e-12)
+    cb = np.flatnonzero(sb - 0.5 * lb <= depth + 1e-12)
+    edge_pair = None
+    if ca.size and cb.size:
+        da = _unit_rows(ea1[ca] - ea0[ca])
+        db = _unit_rows(eb1[cb] - eb0[cb])
+        cross = np.cross(da[:, None, :], db[None, :, :]).reshape(-1, 3)
+        cn = np.linalg.norm(cross, axis=1)
+        ok = np.flatnonzero(cn > 1e-9)
+        if ok.size:
+            u = cross[ok] / cn[ok, None]
+            su = np.concatenate([u, -u])
+            s_all = (va @ su.T).min(axis=0) - (vb @ su.T).max(axis=0)
+            j = int(np.argmax(s_all))
+            if s_all[j] > best_sep + 1e-12:
+                best_sep, best_u, best_kind = float(s_all[j]), su[j], "edge"
+                jj = ok[j % ok.size]
+                edge_pair = (ca[jj // cb.size], cb[jj % cb.size])
+    u = best_u
+    if best_kind == "edge":
+        i, j = edge_pair
+        p_a, p_b = _line_closest(ea0[i], ea1[i], eb0[j], eb1[j])
+        # Put the pair exactly along u at the separation (the common perpendicular).
+        p_b = p_a - best_sep * u
+    elif best_kind == "a":
+        # a's face against b's support feature: a point of b's feature, lifted onto a's plane.
+        proj = vb @ u
+        feat = vb[proj >= proj.max() - 1e-12 * max(1.0, np.abs(proj).max())]
+        p_b = feat.mean(axis=0)
+        p_a = p_b + best_sep * u
+    else:
+        proj = va @ u
+        feat = va[proj <= proj.min() + 1e-12 * max(1.0, np.abs(proj).max())]
+        p_a = feat.mean(axis=0)
+        p_b = p_a - best_sep * u
+    return PairDistance(np.array([best_sep]), p_a[None], p_b[None], u[None], np.array([0]))
+
+
+def _line_closest(p0, p1, q0, q1):
+    """Closest points of the lines through (p0, p1) and (q0, q1) (non-parallel)."""
+    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
+    a, b, c = d1 @ d1, d1 @ d2, d2 @ d2
+    d, e = d1 @ r, d2 @ r
+    den = a * c - b * b
+    s = (b * e - c * d) / den
+    t = (a * e - b * d) / den
+    return p0 + s * d1, q0 + t * d2
 
 
 def frank_wolfe_min(

@@ -1,4 +1,4 @@
-"""Exact intersection tests and distances between closed convex polytopes (Condition 1 of the paper).
+"""Exact intersection tests and distances between closed convex polytopes (paper Condition 1).
 
 Tolerance semantic, one rule for the whole module: two closed polytopes A and B *intersect within
 tol* iff ``dist(A, B) <= tol``, where ``dist`` is the Euclidean distance between the two sets
@@ -215,28 +215,43 @@ def _face_separation(pk: _Packed, i: np.ndarray, j: np.ndarray) -> np.ndarray:
     for sl in _chunks(m, 2 * P * V):
         ii, jj = i[sl], j[sl]
         # gap along normal k of A: min over vertices y of B of n_k.y, minus offset b_k.
-        g_ab = np.einsum("mkc,mvc->mkv", pk.normals[ii], pk.verts[jj]).min(axis=2) - pk.offsets[ii]
-        g_ba = np.einsum("mkc,mvc->mkv", pk.normals[jj], pk.verts[ii]).min(axis=2) - pk.offsets[jj]
+        g_ab = (pk.normals[ii] @ pk.verts[jj].transpose(0, 2, 1)).min(axis=2) - pk.offsets[ii]
+        g_ba = (pk.normals[jj] @ pk.verts[ii].transpose(0, 2, 1)).min(axis=2) - pk.offsets[jj]
         out[sl] = np.maximum(g_ab.max(axis=1), g_ba.max(axis=1))
     return out
 
 
 def _edges_meet(pk: _Packed, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-    """Stage 3: (m,) bool, True iff an edge of one object of the pair meets the other object."""
+    """Stage 3: (m,) bool, True iff an edge of one object of the pair meets the other object.
+
+    A vertex of one inside the other settles most overlapping pairs cheaply (V x P per pair);
+    only the rest are clipped edge by edge (E x P), one direction after the other.
+    """
     m = i.size
     out = np.zeros(m, dtype=bool)
-    E, P = pk.edge_a.shape[1], pk.normals.shape[1]
-    for sl in _chunks(m, 2 * E * P):
+    E, P, V = pk.edge_a.shape[1], pk.normals.shape[1], pk.verts.shape[1]
+    for sl in _chunks(m, 2 * max(E, V) * P):
         ii, jj = i[sl], j[sl]
-        out[sl] = _clip(pk, ii, jj) | _clip(pk, jj, ii)
+        hit = _vertex_inside(pk, ii, jj) | _vertex_inside(pk, jj, ii)
+        for src, dst in ((ii, jj), (jj, ii)):
+            rest = np.flatnonzero(~hit)
+            if rest.size:
+                hit[rest] = _clip(pk, src[rest], dst[rest])
+        out[sl] = hit
     return out
+
+
+def _vertex_inside(pk: _Packed, ii: np.ndarray, jj: np.ndarray) -> np.ndarray:
+    """Whether some vertex of object ii satisfies N_jj x <= b_jj (an endpoint of an edge)."""
+    h = pk.verts[ii] @ pk.normals[jj].transpose(0, 2, 1) - pk.offsets[jj][:, None, :]
+    return np.any(np.all(h <= 0.0, axis=2), axis=1)
 
 
 def _clip(pk: _Packed, ii: np.ndarray, jj: np.ndarray) -> np.ndarray:
     """Whether some edge x(t) = a + t d, t in [0, 1], of object ii satisfies N_jj x <= b_jj."""
-    nrm = pk.normals[jj]
-    c = np.einsum("mec,mpc->mep", pk.edge_d[ii], nrm)  # n . d
-    r = pk.offsets[jj][:, None, :] - np.einsum("mec,mpc->mep", pk.edge_a[ii], nrm)  # b - n . a
+    nrm_t = pk.normals[jj].transpose(0, 2, 1)  # (m, 3, P)
+    c = pk.edge_d[ii] @ nrm_t  # (m, E, P): n . d
+    r = pk.offsets[jj][:, None, :] - pk.edge_a[ii] @ nrm_t  # b - n . a
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = r / c
     t_hi = np.minimum(1.0, np.where(c > 0, ratio, np.inf).min(axis=2))
@@ -261,7 +276,10 @@ def _decide(
             result[k] = _disjoint_distance(objects[i[k]], objects[j[k]]) <= tol
     log.debug(
         "intersect stages: %d pairs, %d past face axes, %d meet, %d by distance",
-        i.size, alive.size, int(meet.sum()), rest.size,
+        i.size,
+        alive.size,
+        int(meet.sum()),
+        rest.size,
     )
     return result
 

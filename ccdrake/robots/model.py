@@ -14,8 +14,8 @@ The same robot can be built a second time inside a diagram with a SceneGraph
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
-from typing import Callable
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from pydrake.geometry import (
@@ -26,7 +26,7 @@ from pydrake.geometry import (
 )
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
-from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.multibody.tree import FrameIndex, JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder
 
 from ccdrake.errors import ProblemError
@@ -56,7 +56,9 @@ class CollisionPiece:
     group: str = ""
 
 
-def make_piece(name: str, body: str, body_index: int, shape: ConvexObject, group: str = "") -> CollisionPiece:
+def make_piece(
+    name: str, body: str, body_index: int, shape: ConvexObject, group: str = ""
+) -> CollisionPiece:
     """A `CollisionPiece` with its radius computed from the shape's vertices."""
     radius = float(np.sqrt((shape.vertices**2).sum(axis=1).max()))
     return CollisionPiece(name, body, body_index, shape, radius, group or body)
@@ -165,14 +167,19 @@ class RobotModel:
             arr = arr[None, :]
         if arr.ndim != 2 or arr.shape[1] != self.n_dof or not np.all(np.isfinite(arr)):
             raise ProblemError(
-                f"Q must be a finite (T, {self.n_dof}) array of configurations; got shape {np.shape(Q)}"
+                f"Q must be a finite (T, {self.n_dof}) array of configurations; "
+                f"got shape {np.shape(Q)}"
             )
         return arr
 
     def _frame(self, frame_name: str):
         if not self.plant.HasFrameNamed(frame_name):
-            names = sorted({self.plant.get_frame(i).name() for i in range(self.plant.num_frames())})
-            raise ProblemError(f"unknown frame {frame_name!r} for the {self.name} robot; known: {names}")
+            names = sorted(
+                {self.plant.get_frame(FrameIndex(i)).name() for i in range(self.plant.num_frames())}
+            )
+            raise ProblemError(
+                f"unknown frame {frame_name!r} for the {self.name} robot; known: {names}"
+            )
         return self.plant.GetFrameByName(frame_name)
 
     def body_index(self, body: str) -> int:
@@ -180,13 +187,16 @@ class RobotModel:
         try:
             return self.bodies.index(body)
         except ValueError:
-            raise ProblemError(f"unknown body {body!r}; the {self.name} robot's bodies are {self.bodies}") from None
+            raise ProblemError(
+                f"unknown body {body!r}; the {self.name} robot's bodies are {self.bodies}"
+            ) from None
 
     @property
     def checked_group_pairs(self) -> set[frozenset[str]]:
         """Pairs of self-collision groups (see `CollisionPiece.group`) that `self_pairs` checks."""
         return {
-            frozenset((self.pieces[i].group, self.pieces[j].group)) for i, j in self.self_pairs.tolist()
+            frozenset((self.pieces[i].group, self.pieces[j].group))
+            for i, j in self.self_pairs.tolist()
         }
 
     @property
@@ -222,10 +232,14 @@ class RobotModel:
         pts = np.asarray(points_B, dtype=float).reshape(-1, 3)
         if pts.shape[0] != idx.shape[0]:
             raise ProblemError(
-                f"point_jacobians: body_idx has {idx.shape[0]} entries but points_B has {pts.shape[0]} rows"
+                f"point_jacobians: body_idx has {idx.shape[0]} entries but points_B has "
+                f"{pts.shape[0]} rows"
             )
         if idx.size and (idx.min() < 0 or idx.max() >= len(self.bodies)):
-            raise ProblemError(f"point_jacobians: body indices must be in [0, {len(self.bodies)}); got {idx.min()}..{idx.max()}")
+            raise ProblemError(
+                f"point_jacobians: body indices must be in [0, {len(self.bodies)}); "
+                f"got {idx.min()}..{idx.max()}"
+            )
         self.plant.SetPositions(self.plant_context, q)
         out = np.empty((idx.shape[0], 3, self.n_dof))
         for b in np.unique(idx):
@@ -253,13 +267,18 @@ class RobotModel:
         frame = self._frame(frame_name)
         self.plant.SetPositions(self.plant_context, self._q(q))
         return self.plant.CalcJacobianSpatialVelocity(
-            self.plant_context, JacobianWrtVariable.kQDot, frame, np.zeros(3), self._world, self._world
+            self.plant_context,
+            JacobianWrtVariable.kQDot,
+            frame,
+            np.zeros(3),
+            self._world,
+            self._world,
         )
 
     # ------------------------------------------------------------------ geometry diagram
     @property
     def diagram(self) -> SceneDiagram:
-        """The robot (with its attached object) in a diagram with a SceneGraph, built on first use."""
+        """The robot and its attached object in a diagram with a SceneGraph (built on first use)."""
         if self._diagram is None:
             self._diagram = self.build_diagram()
         return self._diagram
@@ -285,17 +304,24 @@ class RobotModel:
         self._loader(plant)
         groups: dict[str, list[GeometryId]] = {}
         group_body: dict[str, str] = {}
-        for name in self.bodies:
-            body = plant.GetBodyByName(name)
-            groups[name] = list(plant.GetCollisionGeometriesForBody(body))
-            group_body[name] = name
+        hooked: dict[str, tuple[str, list]] = {}
         if self._geometry_hook is not None:
-            for group, (body_name, ids) in self._geometry_hook(plant, sg).items():
-                groups[group] = list(ids)
-                group_body[group] = body_name
+            hooked = self._geometry_hook(plant, sg)
         if extra is not None:
             extra(plant, sg)
         plant.Finalize()
+        # Read the body geometry lists only now: pydrake hands out references into the plant's
+        # vectors, which registering more geometry on the same body would invalidate.
+        taken = {gid.get_value() for _, ids in hooked.values() for gid in ids}
+        for name in self.bodies:
+            body = plant.GetBodyByName(name)
+            groups[name] = [
+                g for g in plant.GetCollisionGeometriesForBody(body) if g.get_value() not in taken
+            ]
+            group_body[name] = name
+        for group, (body_name, ids) in hooked.items():
+            groups[group] = list(ids)
+            group_body[group] = body_name
         diagram = builder.Build()
         context = diagram.CreateDefaultContext()
         plant_context = plant.GetMyMutableContextFromRoot(context)
@@ -321,7 +347,9 @@ class RobotModel:
         )
 
 
-def _apply_self_filter(sg, sg_context, groups: dict[str, list], checked: set[frozenset[str]]) -> None:
+def _apply_self_filter(
+    sg, sg_context, groups: dict[str, list], checked: set[frozenset[str]]
+) -> None:
     """Make SceneGraph's robot self-collision filter equal to the model's group-pair list."""
     names = [g for g, ids in groups.items() if ids]
     decl = CollisionFilterDeclaration()

@@ -33,7 +33,7 @@ _CONVEX_RTOL = 1e-6  # relative volume gap below which a closed mesh counts as c
 
 @dataclass(frozen=True, eq=False)
 class SolidMesh:
-    """A closed triangle mesh in its own frame, for point-inside tests: vertices (V, 3), faces (F, 3)."""
+    """A closed triangle mesh in its own frame, for inside tests: vertices (V, 3), faces (F, 3)."""
 
     name: str
     vertices: np.ndarray
@@ -82,7 +82,9 @@ def load_trimesh(path: Path, scale: float, what: str):
         raise ProblemError(f"{what}: mesh file {path} holds no triangles")
     if not (np.isfinite(scale) and scale > 0):
         raise ProblemError(f"{what}: mesh scale must be > 0; got {scale}")
-    mesh = trimesh.Trimesh(np.asarray(mesh.vertices, float) * scale, np.asarray(mesh.faces), process=True)
+    mesh = trimesh.Trimesh(
+        np.asarray(mesh.vertices, float) * scale, np.asarray(mesh.faces), process=True
+    )
     if mesh.is_watertight and mesh.volume < 0:
         mesh.invert()
     return mesh
@@ -114,17 +116,25 @@ def drake_shapes(shape, name: str, resolve=lambda p: Path(p)) -> DrakeShapes:
         if not (r > 0 and h > 0):
             raise ProblemError(f"{name}: cylinder radius and length must be > 0; got {r}, {h}")
         s = DrakeCylinder(r, h)
-        return DrakeShapes([DrakePiece(name, s, eye, _box_corners(np.array([r, r, h / 2])), np.zeros(3))], None, s)
+        return DrakeShapes(
+            [DrakePiece(name, s, eye, _box_corners(np.array([r, r, h / 2])), np.zeros(3))], None, s
+        )
     if isinstance(shape, Sphere):
         r = float(shape.radius)
         if not r > 0:
             raise ProblemError(f"{name}: sphere radius must be > 0; got {r}")
         s = DrakeSphere(r)
-        return DrakeShapes([DrakePiece(name, s, eye, _box_corners(np.full(3, r)), np.zeros(3))], None, s)
+        return DrakeShapes(
+            [DrakePiece(name, s, eye, _box_corners(np.full(3, r)), np.zeros(3))], None, s
+        )
     if isinstance(shape, MeshShape):
         path = Path(resolve(shape.path))
         mesh = load_trimesh(path, float(shape.scale), name)
-        visual = DrakeMesh(str(path), float(shape.scale)) if path.suffix.lower() in (".obj", ".gltf", ".vtk") else None
+        visual = (
+            DrakeMesh(str(path), float(shape.scale))
+            if path.suffix.lower() in (".obj", ".gltf", ".vtk")
+            else None
+        )
         verts = np.asarray(mesh.vertices, dtype=float)
         convex = mesh.is_watertight and _is_convex(mesh)
         if convex:
@@ -137,22 +147,37 @@ def drake_shapes(shape, name: str, resolve=lambda p: Path(p)) -> DrakeShapes:
         for k in range(tris.shape[0]):
             prism = np.vstack([tris[k], tris[k] - PRISM_THICKNESS * normals[k]])
             pieces.append(
-                DrakePiece(f"{name}#tri{k}", DrakeConvex(np.ascontiguousarray(prism.T), f"{name}#tri{k}"),
-                           eye, prism, prism.mean(axis=0))
+                DrakePiece(
+                    f"{name}#tri{k}",
+                    DrakeConvex(np.ascontiguousarray(prism.T), f"{name}#tri{k}"),
+                    eye,
+                    prism,
+                    prism.mean(axis=0),
+                )
             )
         solid = None
         if mesh.is_watertight:
             solid = SolidMesh(name, verts, np.asarray(mesh.faces, dtype=np.int64))
         else:
-            log.warning("mesh %s (%s) is not closed: no inside test, only its triangles are checked", name, path)
+            log.warning(
+                "mesh %s (%s) is not closed: no inside test, only its triangles are checked",
+                name,
+                path,
+            )
         log.debug("mesh %s is not convex: %d triangle prisms", name, len(pieces))
-        return DrakeShapes(pieces, solid, visual or DrakeConvex(np.ascontiguousarray(verts.T), name))
-    raise ProblemError(f"{name}: expected a Box, Cylinder, Sphere or MeshShape; got {type(shape).__name__}")
+        return DrakeShapes(
+            pieces, solid, visual or DrakeConvex(np.ascontiguousarray(verts.T), name)
+        )
+    raise ProblemError(
+        f"{name}: expected a Box, Cylinder, Sphere or MeshShape; got {type(shape).__name__}"
+    )
 
 
 def _is_convex(mesh) -> bool:
     hull = mesh.convex_hull
-    return bool(abs(hull.volume - mesh.volume) <= _CONVEX_RTOL * max(abs(hull.volume), 1e-300) + 1e-15)
+    return bool(
+        abs(hull.volume - mesh.volume) <= _CONVEX_RTOL * max(abs(hull.volume), 1e-300) + 1e-15
+    )
 
 
 def winding_inside(points: np.ndarray, triangles: np.ndarray, chunk: int = 4096) -> np.ndarray:

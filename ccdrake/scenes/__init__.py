@@ -77,7 +77,7 @@ def data_dir() -> Path:
 
 
 def example_names() -> list[str]:
-    """Names of the shipped example scenes (``load`` accepts them, e.g. ``load("franka_shelf")``)."""
+    """Names of the shipped example scenes (``load("franka_slot")`` accepts them)."""
     return sorted(p.stem for p in data_dir().glob("*.yaml"))
 
 

@@ -70,7 +70,11 @@ def generator_names() -> list[str]:
 
 def get_generator(name: str) -> Generator | None:
     """The generator for ``name``, importing its built-in module first if needed; else None."""
-    if name not in _GENERATORS and name in BUILTIN_MODULES and _module_exists(BUILTIN_MODULES[name]):
+    if (
+        name not in _GENERATORS
+        and name in BUILTIN_MODULES
+        and _module_exists(BUILTIN_MODULES[name])
+    ):
         importlib.import_module(BUILTIN_MODULES[name])
         if name not in _GENERATORS:
             logger.warning("module %s did not register generator %r", BUILTIN_MODULES[name], name)
@@ -86,7 +90,5 @@ def generate(name: str, seed: int | None = None) -> Scene:
         )
     scene = fn(seed)
     if not isinstance(scene, Scene):
-        raise ProblemError(
-            f"generator {name!r} must return a Scene; got {type(scene).__name__}"
-        )
+        raise ProblemError(f"generator {name!r} must return a Scene; got {type(scene).__name__}")
     return scene

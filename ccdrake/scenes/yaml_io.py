@@ -12,6 +12,7 @@ goal in collision) live in :func:`state_problems`; they import ``ccdrake.robots`
 from __future__ import annotations
 
 import copy
+import dataclasses
 import difflib
 import importlib
 import logging
@@ -56,8 +57,17 @@ FRANKA_LINKS = tuple(f"panda_link{i}" for i in range(9)) + (
 )
 
 _TOP_KEYS = (
-    "name", "robot", "start", "goal", "obstacles", "attached", "safe_distance",
-    "finger_opening", "car_size", "planner", "seed",
+    "name",
+    "robot",
+    "start",
+    "goal",
+    "obstacles",
+    "attached",
+    "safe_distance",
+    "finger_opening",
+    "car_size",
+    "planner",
+    "seed",
 )
 _POSE_KEYS = ("position", "quaternion", "rpy", "matrix")
 _SHAPE_KEYS = {
@@ -95,8 +105,10 @@ def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bo
         key = loader.construct_object(key_node, deep=deep)
         if key in seen:
             raise yaml.constructor.ConstructorError(
-                "while constructing a mapping", node.start_mark,
-                f"found duplicate key {key!r}", key_node.start_mark,
+                "while constructing a mapping",
+                node.start_mark,
+                f"found duplicate key {key!r}",
+                key_node.start_mark,
             )
         seen[key] = True
     return loader.construct_mapping(node, deep=deep)
@@ -113,7 +125,7 @@ def read_yaml(path: str | Path) -> Any:
     except OSError as exc:
         raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from exc
     try:
-        return yaml.load(text, Loader=_Loader)  # noqa: S506 (a SafeLoader subclass)
+        return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as exc:
         raise ProblemError(f"{path}: not valid YAML: {exc}") from exc
 
@@ -159,7 +171,14 @@ def matrix_to_quaternion(R: np.ndarray) -> np.ndarray:
 def rpy_to_matrix(rpy: np.ndarray) -> np.ndarray:
     """(3,) roll, pitch, yaw (rad) -> R = Rz(yaw) Ry(pitch) Rx(roll), as URDF and Drake."""
     r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    cr, sr, cp, sp, cy, sy = (
+        math.cos(r),
+        math.sin(r),
+        math.cos(p),
+        math.sin(p),
+        math.cos(y),
+        math.sin(y),
+    )
     return np.array(
         [
             [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
@@ -252,9 +271,11 @@ def unit_quaternion(ctx: str, key: str, value: Any) -> np.ndarray:
         raise _fail(ctx, key, "quaternion [x, y, z, w] has zero norm", value)
     if abs(norm - 1.0) > QUATERNION_NORM_TOL:
         raise _fail(
-            ctx, key,
+            ctx,
+            key,
             f"quaternion [x, y, z, w] is not unit (norm {norm:.6g}, tolerance "
-            f"{QUATERNION_NORM_TOL}); normalise it in the file", value,
+            f"{QUATERNION_NORM_TOL}); normalise it in the file",
+            value,
         )
     return q / norm
 
@@ -262,7 +283,9 @@ def unit_quaternion(ctx: str, key: str, value: Any) -> np.ndarray:
 def _rotation_matrix(ctx: str, key: str, R: np.ndarray, value: Any) -> np.ndarray:
     err = float(np.max(np.abs(R @ R.T - np.eye(3))))
     if err > ROTATION_ORTHO_TOL or np.linalg.det(R) <= 0:
-        raise _fail(ctx, key, f"rotation block is not a proper rotation (|R R^T - I| = {err:.3g})", value)
+        raise _fail(
+            ctx, key, f"rotation block is not a proper rotation (|R R^T - I| = {err:.3g})", value
+        )
     U, _, Vt = np.linalg.svd(R)
     return U @ Vt
 
@@ -274,7 +297,9 @@ def parse_pose(ctx: str, key: str, value: Any) -> np.ndarray:
     d = _check_keys(ctx, key, value, _POSE_KEYS)
     if "matrix" in d:
         if len(d) > 1:
-            raise _fail(ctx, f"{key}.matrix", "a 4x4 matrix excludes position/quaternion/rpy", sorted(d))
+            raise _fail(
+                ctx, f"{key}.matrix", "a 4x4 matrix excludes position/quaternion/rpy", sorted(d)
+            )
         m = d["matrix"]
         if not isinstance(m, (list, tuple)) or len(m) != 4:
             raise _fail(ctx, f"{key}.matrix", "expected 4 rows of 4 numbers", m)
@@ -307,7 +332,9 @@ def parse_shape(ctx: str, key: str, value: Any, base_dir: Path | None):
     required = tuple(k for k in allowed if k != "scale")
     d = _check_keys(ctx, key, value, allowed, required)
     if kind == "box":
-        return Box(tuple(float(v) for v in _vector(ctx, f"{key}.size", d["size"], 3, positive=True)))
+        return Box(
+            tuple(float(v) for v in _vector(ctx, f"{key}.size", d["size"], 3, positive=True))
+        )
     if kind == "cylinder":
         return Cylinder(
             radius=_number(ctx, f"{key}.radius", d["radius"], positive=True),
@@ -319,11 +346,18 @@ def parse_shape(ctx: str, key: str, value: Any, base_dir: Path | None):
     path = Path(file).expanduser()
     if not path.is_absolute():
         if base_dir is None:
-            raise _fail(ctx, f"{key}.file", "a relative mesh path needs a scene file to resolve against", file)
+            raise _fail(
+                ctx,
+                f"{key}.file",
+                "a relative mesh path needs a scene file to resolve against",
+                file,
+            )
         path = base_dir / path
     path = path.resolve()
     if path.suffix.lower() not in MESH_SUFFIXES:
-        raise _fail(ctx, f"{key}.file", f"mesh file type must be one of {list(MESH_SUFFIXES)}", file)
+        raise _fail(
+            ctx, f"{key}.file", f"mesh file type must be one of {list(MESH_SUFFIXES)}", file
+        )
     if not path.is_file():
         raise _fail(ctx, f"{key}.file", f"mesh file not found (looked for {path})", file)
     scale = _number(ctx, f"{key}.scale", d.get("scale", 1.0), positive=True)
@@ -383,10 +417,14 @@ def scene_from_dict(
             oid = str(oid)
         oid = _string(ctx, f"{key}.id", oid)
         if oid in seen:
-            raise _fail(ctx, f"{key}.id", f"duplicate obstacle id (also obstacles[{seen[oid]}])", oid)
+            raise _fail(
+                ctx, f"{key}.id", f"duplicate obstacle id (also obstacles[{seen[oid]}])", oid
+            )
         seen[oid] = i
         shape = parse_shape(ctx, f"{key}.shape", o["shape"], base)
-        obstacles.append(Obstacle(id=oid, shape=shape, pose=parse_pose(ctx, f"{key}.pose", o.get("pose"))))
+        obstacles.append(
+            Obstacle(id=oid, shape=shape, pose=parse_pose(ctx, f"{key}.pose", o.get("pose")))
+        )
 
     attached = None
     if d.get("attached") is not None:
@@ -395,8 +433,13 @@ def scene_from_dict(
     safe_distance = _number(ctx, "safe_distance", d.get("safe_distance", 0.005), nonneg=True)
     finger = _number(ctx, "finger_opening", d.get("finger_opening", 0.04), nonneg=True)
     if robot == "franka" and finger > FRANKA_FINGER_MAX:
-        raise _fail(ctx, "finger_opening", f"a Franka finger opens at most {FRANKA_FINGER_MAX} m", finger)
-    car_size = tuple(float(v) for v in _vector(ctx, "car_size", d.get("car_size", [0.4, 0.2, 0.1]), 3, positive=True))
+        raise _fail(
+            ctx, "finger_opening", f"a Franka finger opens at most {FRANKA_FINGER_MAX} m", finger
+        )
+    car_size = tuple(
+        float(v)
+        for v in _vector(ctx, "car_size", d.get("car_size", [0.4, 0.2, 0.1]), 3, positive=True)
+    )
     planner = d.get("planner") or {}
     if not isinstance(planner, Mapping) or not all(isinstance(k, str) for k in planner):
         raise _fail(ctx, "planner", "expected a mapping of settings names to values", planner)
@@ -404,7 +447,9 @@ def scene_from_dict(
     if not isinstance(name, str):
         raise _fail(ctx, "name", "expected a string", name)
     file_seed = d.get("seed", seed)
-    if file_seed is not None and (not isinstance(file_seed, (int, np.integer)) or isinstance(file_seed, bool)):
+    if file_seed is not None and (
+        not isinstance(file_seed, (int, np.integer)) or isinstance(file_seed, bool)
+    ):
         raise _fail(ctx, "seed", "expected an integer or null", file_seed)
     if not name and Path(ctx).suffix in (".yaml", ".yml"):
         name = Path(ctx).stem
@@ -428,7 +473,9 @@ def _parse_goal(ctx: str, value: Any, n: int):
     if isinstance(value, (list, tuple)):
         return _vector(ctx, "goal", value, n)
     if not isinstance(value, Mapping):
-        raise _fail(ctx, "goal", f"expected a list of {n} joint values or a pose-goal mapping", value)
+        raise _fail(
+            ctx, "goal", f"expected a list of {n} joint values or a pose-goal mapping", value
+        )
     d = _check_keys(ctx, "goal", value, _POSE_GOAL_KEYS, required=("pose",))
     kwargs = {}
     if "frame" in d:
@@ -448,7 +495,9 @@ def _parse_attached(ctx: str, value: Any, robot: str, base: Path | None, obstacl
     touch = _string_list(ctx, "attached.touch_links", d.get("touch_links", []))
     if robot == "franka":
         if link not in FRANKA_LINKS:
-            raise _fail(ctx, "attached.link", f"expected a Franka link, one of {list(FRANKA_LINKS)}", link)
+            raise _fail(
+                ctx, "attached.link", f"expected a Franka link, one of {list(FRANKA_LINKS)}", link
+            )
         for i, t in enumerate(touch):
             if t not in FRANKA_LINKS:
                 raise _fail(ctx, f"attached.touch_links[{i}]", "expected a Franka link", t)
@@ -494,7 +543,9 @@ def shape_to_dict(shape, scene: Scene | None = None) -> dict:
     if isinstance(shape, MeshShape):
         path = scene.resolve(shape.path) if scene is not None else Path(shape.path).expanduser()
         return {"type": "mesh", "file": str(Path(path).resolve()), "scale": float(shape.scale)}
-    raise ProblemError(f"unknown shape type {type(shape).__name__}; expected Box, Cylinder, Sphere or MeshShape")
+    raise ProblemError(
+        f"unknown shape type {type(shape).__name__}; expected Box, Cylinder, Sphere or MeshShape"
+    )
 
 
 def scene_to_dict(scene: Scene) -> dict:
@@ -591,36 +642,33 @@ def _optional(module: str, attr: str):
 
 
 def _describe(report: Any) -> tuple[bool, str]:
-    """(ok, description) from what ``ccdrake.validate.check_state`` returns.
+    """(collision_free, description) from what ``ccdrake.validate.check_state`` returns.
 
-    Accepted: a bool; or an object (or mapping) with a truthiness flag among ``ok``, ``valid``,
-    ``is_valid``, ``success``, ``collision_free`` and a text among ``message``, ``reason``,
-    ``summary`` or a ``contacts`` / ``collisions`` list.
+    That is a ``StateCheck`` (``valid``, ``contacts`` of ``Contact(kind, bodies, distance)``,
+    ``limit_violations``, ``summary()``). A report invalid only through joint limits counts as
+    collision-free here, since :func:`state_problems` reports limits itself. A plain bool is
+    accepted too.
     """
     if isinstance(report, (bool, np.bool_)):
         return bool(report), ""
-    get = report.get if isinstance(report, Mapping) else (lambda k, d=None: getattr(report, k, d))
-    ok = None
-    for flag in ("ok", "valid", "is_valid", "success", "collision_free"):
-        v = get(flag)
-        if v is not None:
-            ok = bool(v() if callable(v) else v)
-            break
-    if ok is None:
-        ok = bool(report)
-    text = ""
-    for k in ("message", "reason", "summary"):
-        v = get(k)
-        if v:
-            text = str(v() if callable(v) else v)
-            break
-    if not text:
-        contacts = get("contacts") or get("collisions")
-        if contacts:
-            text = "; ".join(str(c) for c in list(contacts)[:5])
-    if not text and not ok:
-        text = str(report)
-    return ok, text
+    valid = bool(getattr(report, "valid", report))
+    if valid:
+        return True, ""
+    contacts = tuple(getattr(report, "contacts", ()) or ())
+    if not contacts and getattr(report, "limit_violations", ()):
+        return True, ""
+    parts = []
+    for c in contacts[:6]:
+        bodies = " / ".join(getattr(c, "bodies", ()) or ("?", "?"))
+        depth = getattr(c, "depth", math.nan)
+        how = f"depth {depth * 1e3:.3f} mm" if math.isfinite(depth) else "one inside the other"
+        parts.append(f"{getattr(c, 'kind', 'collision')} {bodies} ({how})")
+    if len(contacts) > 6:
+        parts.append(f"and {len(contacts) - 6} more")
+    if not parts:
+        summary = getattr(report, "summary", None)
+        parts.append(str(summary() if callable(summary) else report))
+    return False, "; ".join(parts)
 
 
 def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
@@ -635,7 +683,8 @@ def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
         states.append(("goal", scene.goal))
     build_robot = _optional("ccdrake.robots", "build_robot")
     if build_robot is not None:
-        robot = build_robot(scene)
+        # Limits do not depend on the attached object; leaving it out skips its decomposition.
+        robot = build_robot(dataclasses.replace(scene, attached=None))
         lower = np.asarray(robot.lower, dtype=float).reshape(-1)
         upper = np.asarray(robot.upper, dtype=float).reshape(-1)
         if lower.shape == upper.shape == (scene.n_dof,):
@@ -649,7 +698,9 @@ def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
         else:
             logger.warning(
                 "robot model limits have shape %s/%s, expected (%d,); limits not checked",
-                lower.shape, upper.shape, scene.n_dof,
+                lower.shape,
+                upper.shape,
+                scene.n_dof,
             )
     if collisions:
         check_state = _optional("ccdrake.validate", "check_state")
@@ -657,7 +708,10 @@ def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
             for label, q in states:
                 ok, text = _describe(check_state(scene, q))
                 if not ok:
-                    problems.append(f"key '{label}': the configuration {_show(q.tolist())} is in collision: {text}")
+                    problems.append(
+                        f"key '{label}': the configuration {_show(q.tolist())} is in collision: "
+                        f"{text}"
+                    )
     return problems
 
 

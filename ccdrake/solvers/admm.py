@@ -34,12 +34,13 @@ The paper solves these QPs with SubADMM (Lee, Lee, Lee, ICRA 2023), which splits
 per subsystem (waypoint) and couples subsystems through extra consensus variables. Here the
 QP variables are T waypoints x n joints stacked waypoint-major, P is block tridiagonal
 (smoothness sum ||X_{t+1} - X_t||^2), each collision row touches one waypoint and bounds are
-identity rows, so ``K = P + sigma I + A'RA`` is banded with bandwidth about 2n. A banded
-Cholesky (``scipy.linalg.cholesky_banded``) of K costs O(T n^3), is cached until rho changes,
-and each x-update is then one O(T n^2) banded solve. This keeps the x-update *exact*, so the
-iteration count is OSQP's (SubADMM's extra splitting adds consensus iterations), and the
-per-iteration work is the same order as the per-waypoint solves SubADMM parallelises. When K is
-not banded (a dense row, a general QP) the solver falls back to a sparse LU
+identity rows, so ``K = P + sigma I + A'RA`` is banded with bandwidth n (2n - 1 with full
+coupling blocks). A banded Cholesky (``scipy.linalg.cholesky_banded``) of K costs O(T n^3),
+is cached until rho changes, and each x-update is then one O(T n^2) banded solve. This
+keeps the x-update *exact*, so the iteration count is OSQP's (SubADMM's extra splitting adds
+consensus iterations), and the per-iteration work is the same order as the per-waypoint solves
+SubADMM parallelises. When K is not banded (a dense row, a general QP) the solver falls back
+to a sparse LU
 (``scipy.sparse.linalg.splu``). Non-convexity (P not PSD) shows up as a failed Cholesky.
 
 Drake front end
@@ -89,7 +90,9 @@ __all__ = [
     "AdmmDetails",
     "AdmmSolver",
     "AdmmWorkspace",
+    "explain_unsupported",
     "program_to_qp",
+    "solve_problem",
     "solve_program",
     "solve_qp",
 ]
@@ -159,7 +162,8 @@ class ADMMSettings:
     def __post_init__(self) -> None:
         def need(ok: bool, name: str, what: str) -> None:
             if not ok:
-                raise SettingsError(f"ADMMSettings.{name} must be {what}; got {getattr(self, name)!r}")
+                got = getattr(self, name)
+                raise SettingsError(f"ADMMSettings.{name} must be {what}; got {got!r}")
 
         need(self.rho > 0 and np.isfinite(self.rho), "rho", "a finite float > 0")
         need(self.sigma > 0 and np.isfinite(self.sigma), "sigma", "a finite float > 0")
@@ -188,7 +192,8 @@ class ADMMSettings:
         return dataclasses.asdict(self)
 
     @classmethod
-    def from_options(cls, options: dict[str, Any], base: ADMMSettings | None = None) -> ADMMSettings:
+    def from_options(cls, options: dict[str, Any],
+                     base: ADMMSettings | None = None) -> ADMMSettings:
         """``base`` with the fields in ``options`` replaced; unknown keys raise SettingsError."""
         base = base or cls()
         names = {f.name for f in dataclasses.fields(cls)}
@@ -333,7 +338,8 @@ class AdmmWorkspace:
         t0 = time.perf_counter()
         self.settings = settings or ADMMSettings()
         if not isinstance(self.settings, ADMMSettings):
-            raise SettingsError(f"settings must be an ADMMSettings; got {type(self.settings).__name__}")
+            got = type(self.settings).__name__
+            raise SettingsError(f"settings must be an ADMMSettings; got {got}")
         self.problem = problem
         self._setup_matrices()
         self._set_vectors()
@@ -735,6 +741,10 @@ _STATUS_TO_DRAKE = {
     QPStatus.NON_CONVEX: SolutionResult.kInvalidInput,
 }
 
+_CONSTRAINT_KINDS = (
+    "linear_equality_constraints", "linear_constraints", "bounding_box_constraints",
+)
+
 _UNSUPPORTED = (
     "generic_costs", "l2norm_costs", "generic_constraints", "quadratic_constraints",
     "lorentz_cone_constraints", "rotated_lorentz_cone_constraints",
@@ -748,13 +758,14 @@ class AdmmDetails:
     """Our typed solver details for a program solve (Drake's Details pattern).
 
     ``result`` is the QP result (duals ``y`` in OSQP sign, one per row of ``problem.A``);
-    ``rows`` maps each constraint binding (by its ``str``) to its slice of rows;
+    ``rows`` maps ``(kind, i)`` to the slice of rows of binding ``getattr(prog, kind)()[i]``,
+    kind in "linear_equality_constraints", "linear_constraints", "bounding_box_constraints";
     ``drake_status`` the SolutionResult written on the returned MathematicalProgramResult.
     """
 
     result: QPResult
     problem: QPProblem
-    rows: dict[str, slice] = field(default_factory=dict)
+    rows: dict[tuple[str, int], slice] = field(default_factory=dict)
     drake_status: Any = None
     extract_time: float = 0.0
     carrier_time: float = 0.0
@@ -785,7 +796,8 @@ def explain_unsupported(prog: MathematicalProgram) -> str:
             "bounding boxes); this program has " + ", ".join(reasons) + ".")
 
 
-def program_to_qp(prog: MathematicalProgram) -> tuple[QPProblem, float, dict[str, slice]]:
+def program_to_qp(prog: MathematicalProgram,
+                  ) -> tuple[QPProblem, float, dict[tuple[str, int], slice]]:
     """Extract ``(QPProblem, constant cost, rows per binding)`` from a Drake program.
 
     Variables are ordered as ``prog.decision_variables()``; a QuadraticCost
@@ -799,8 +811,8 @@ def program_to_qp(prog: MathematicalProgram) -> tuple[QPProblem, float, dict[str
         e = b.evaluator()
         idx = np.asarray(prog.FindDecisionVariableIndices(b.variables()), dtype=int)
         Q = np.asarray(e.Q())
-        ii, jj = np.meshgrid(idx, idx, indexing="ij")
-        pr.append(ii.ravel()), pc.append(jj.ravel()), pv.append(Q.ravel())
+        qi, qj = np.nonzero(Q)
+        pr.append(idx[qi]), pc.append(idx[qj]), pv.append(Q[qi, qj])
         np.add.at(q, idx, np.asarray(e.b()).ravel())
         const += float(e.c())
     for b in prog.linear_costs():
@@ -812,16 +824,14 @@ def program_to_qp(prog: MathematicalProgram) -> tuple[QPProblem, float, dict[str
     P = sp.csc_matrix((cat(pv, float), (cat(pr, int), cat(pc, int))), shape=(n, n))
 
     ar, ac, av, lo, hi = [], [], [], [], []
-    rows: dict[str, slice] = {}
+    rows: dict[tuple[str, int], slice] = {}
     m = 0
-    groups = (prog.linear_equality_constraints(), prog.linear_constraints(),
-              prog.bounding_box_constraints())
-    for kind, bindings in zip(("eq", "lin", "bbox"), groups):
-        for b in bindings:
+    for kind in _CONSTRAINT_KINDS:
+        for i, b in enumerate(getattr(prog, kind)()):
             e = b.evaluator()
             idx = np.asarray(prog.FindDecisionVariableIndices(b.variables()), dtype=int)
             k = e.num_constraints()
-            if kind == "bbox":
+            if kind == "bounding_box_constraints":
                 r, c, v = np.arange(k), np.arange(k), np.ones(k)
             else:
                 S = sp.coo_matrix(e.get_sparse_A())
@@ -829,10 +839,7 @@ def program_to_qp(prog: MathematicalProgram) -> tuple[QPProblem, float, dict[str
             ar.append(r + m), ac.append(idx[c]), av.append(v)
             lo.append(np.asarray(e.lower_bound(), dtype=float).ravel())
             hi.append(np.asarray(e.upper_bound(), dtype=float).ravel())
-            key = str(b)
-            if key in rows:
-                key = f"{key}#{m}"
-            rows[key] = slice(m, m + k)
+            rows[(kind, i)] = slice(m, m + k)
             m += k
     A = sp.csc_matrix((cat(av, float), (cat(ar, int), cat(ac, int))), shape=(m, n))
     problem = QPProblem(P=P, q=q, A=A, l=cat(lo, float), u=cat(hi, float))
@@ -974,8 +981,9 @@ class AdmmSolver(SolverInterface):
         common = solver_options.options.get("Drake", {})
         if common.get("kPrintToConsole"):
             opts.setdefault("verbose", True)
-        if "kStandaloneReproductionFileName" in common and common["kStandaloneReproductionFileName"]:
-            opts.setdefault("dump_failed_qp_to", common["kStandaloneReproductionFileName"])
+        repro = common.get("kStandaloneReproductionFileName")
+        if repro:
+            opts.setdefault("dump_failed_qp_to", repro)
         return ADMMSettings.from_options(opts, self.settings) if opts else self.settings
 
     def Solve(self, prog, initial_guess=None, solver_options=None, result=None):

@@ -58,7 +58,8 @@ def _as_vector(name: str, v: Any, size: int, fill: float, allow_inf: bool) -> np
         got = np.shape(v)
         raise ProblemError(f"{name} must have .size = {size}. Got shape {got} instead.")
     if np.any(np.isnan(arr)):
-        raise ProblemError(f"{name} must not contain NaN; got NaN at {np.flatnonzero(np.isnan(arr))[:5]}")
+        where = np.flatnonzero(np.isnan(arr))[:5]
+        raise ProblemError(f"{name} must not contain NaN; got NaN at indices {where}")
     if not allow_inf and not np.all(np.isfinite(arr)):
         raise ProblemError(f"{name} must be finite; got inf")
     return arr.copy()
@@ -154,7 +155,8 @@ class QPProblem:
         with np.load(path) as f:
             missing = {"n", "m", "P_data", "A_data", "q", "l", "u"} - set(f.files)
             if missing:
-                raise ProblemError(f"{path} is not a QPProblem file: missing keys {sorted(missing)}")
+                raise ProblemError(
+                    f"{path} is not a QPProblem file: missing keys {sorted(missing)}")
             n, m = int(f["n"]), int(f["m"])
             P = sp.csc_matrix((f["P_data"], f["P_indices"], f["P_indptr"]), shape=(n, n))
             A = sp.csc_matrix((f["A_data"], f["A_indices"], f["A_indptr"]), shape=(m, n))
@@ -247,7 +249,8 @@ def make_path_qp(T: int = 32, n: int = 7, n_collision: int = 100, seed: int = 0,
     rows, cols, vals, lo, hi = [], [], [], [], []
     # Start and goal equalities.
     for k, (t, val) in enumerate(((0, start), (T - 1, goal))):
-        rows.append(np.arange(n) + k * n), cols.append(t * n + np.arange(n)), vals.append(np.ones(n))
+        rows.append(np.arange(n) + k * n), cols.append(t * n + np.arange(n))
+        vals.append(np.ones(n))
         lo.append(val), hi.append(val)
     m = 2 * n
     # Collision rows g . X_t >= b, each on one interior waypoint.

@@ -1,0 +1,313 @@
+"""Batched collision queries with gradients: the hot path of the planner.
+
+For a batch of configurations Q (T, n) the robot's convex pieces are placed by forward kinematics
+(Drake MultibodyPlant, `ccdrake.robots.RobotModel`), and every (waypoint, piece, object) pair that
+survives an AABB broadphase with ``margin`` is measured:
+
+* fixed objects (the current environment V_k, eq. 9): exact signed distance between polytopes,
+  GJK for separated pairs and the separating-axis theorem for overlapping ones
+  (`ccdrake.geometry.distance`);
+* interpolated objects (a leaf object v^l_j being glued to its parent v_sigma(j), eq. 10):
+  ``min over the piece of SDF^alpha`` by Frank-Wolfe (Section III), compared against the shaped
+  threshold f(d_hat) so the constraint is exact at alpha = 0 and 1;
+* self-collision pairs of the robot's pieces (GJK/SAT like fixed objects).
+
+Each reported row gives the waypoint, the value, its threshold, and the gradient with respect to
+that waypoint's q: ``d/dq = normal^T J_p(q)`` with ``J_p`` the translational Jacobian of the
+witness point fixed on the robot body (eq. in DESIGN.md "Gradients wrt q").
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ccdrake.errors import SettingsError
+from ccdrake.geometry.convex import ConvexObject
+from ccdrake.geometry.distance import frank_wolfe_min, gjk_distance, sat_penetration
+from ccdrake.geometry.interpolate import ExponentialShaping, Shaping
+
+log = logging.getLogger(__name__)
+
+FIXED, INTERPOLATED, SELF = 0, 1, 2
+KIND_NAMES = {FIXED: "fixed", INTERPOLATED: "interpolated", SELF: "self"}
+
+
+@dataclass(frozen=True)
+class CollisionSettings:
+    """Settings of the collision queries.
+
+    margin : pairs whose distance exceeds ``d_hat + margin`` are not reported, metres [0.05].
+    gjk_rel_tol : relative GJK stopping tolerance on the distance [1e-10].
+    fw_gap_tol : Frank-Wolfe duality-gap tolerance, shaped-SDF units (m) [1e-6].
+    fw_max_iter : Frank-Wolfe iterations per query [40].
+    self_collision : check the robot's self-collision pairs [True].
+    """
+
+    margin: float = 0.05
+    gjk_rel_tol: float = 1e-10
+    fw_gap_tol: float = 1e-6
+    fw_max_iter: int = 40
+    self_collision: bool = True
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.margin) and self.margin >= 0):
+            raise SettingsError(f"CollisionSettings.margin must be >= 0 m; got {self.margin}")
+        if not (0 < self.gjk_rel_tol < 1e-2):
+            raise SettingsError(f"CollisionSettings.gjk_rel_tol must be in (0, 1e-2); got {self.gjk_rel_tol}")
+        if not (self.fw_gap_tol > 0):
+            raise SettingsError(f"CollisionSettings.fw_gap_tol must be > 0; got {self.fw_gap_tol}")
+        if int(self.fw_max_iter) < 1:
+            raise SettingsError(f"CollisionSettings.fw_max_iter must be >= 1; got {self.fw_max_iter}")
+
+
+@dataclass
+class Contacts:
+    """Constraint rows ``value + grad . dq_t >= threshold`` of one query, R rows.
+
+    waypoint (R,) int, value (R,), threshold (R,), grad (R, n), kind (R,) int (FIXED,
+    INTERPOLATED, SELF), piece (R,) robot piece index, other (R,) object index (or the second piece
+    for SELF), point (R, 3) witness point on the robot (world), normal (R, 3).
+    """
+
+    waypoint: np.ndarray
+    value: np.ndarray
+    threshold: np.ndarray
+    grad: np.ndarray
+    kind: np.ndarray
+    piece: np.ndarray
+    other: np.ndarray
+    point: np.ndarray
+    normal: np.ndarray
+    timings: dict = field(default_factory=dict)
+
+    @property
+    def violation(self) -> np.ndarray:
+        """(R,) max(0, threshold - value)."""
+        return np.maximum(self.threshold - self.value, 0.0)
+
+    def __len__(self) -> int:
+        return int(self.waypoint.shape[0])
+
+    @staticmethod
+    def concatenate(parts: list[Contacts], n: int) -> Contacts:
+        if not parts:
+            z = np.zeros(0)
+            zi = np.zeros(0, dtype=np.int64)
+            return Contacts(zi, z, z, np.zeros((0, n)), zi, zi, zi, np.zeros((0, 3)), np.zeros((0, 3)))
+        return Contacts(*[np.concatenate([getattr(p, f) for p in parts]) for f in
+                          ("waypoint", "value", "threshold", "grad", "kind", "piece", "other",
+                           "point", "normal")])
+
+
+def _pad(vertex_sets: list[np.ndarray]) -> np.ndarray:
+    """Stack ragged (K_i, 3) vertex arrays into (N, K, 3), padding by repeating vertex 0."""
+    k = max(v.shape[0] for v in vertex_sets)
+    out = np.empty((len(vertex_sets), k, 3))
+    for i, v in enumerate(vertex_sets):
+        out[i, : v.shape[0]] = v
+        out[i, v.shape[0] :] = v[0]
+    return out
+
+
+class CollisionModel:
+    """The robot against a list of convex objects, with an updatable environment state.
+
+    objects : the decomposition V_tot (world frame). The environment says which objects are
+    fixed (V_k) and which (parent, leaf) pairs are being interpolated at which alpha; it is set in
+    place with `set_environment` between subproblems (Algorithm 2) without rebuilding anything.
+    """
+
+    def __init__(
+        self,
+        robot,
+        objects: list[ConvexObject],
+        settings: CollisionSettings | None = None,
+        shaping: Shaping | None = None,
+    ) -> None:
+        self.robot = robot
+        self.objects = list(objects)
+        self.settings = settings or CollisionSettings()
+        self.shaping = shaping or ExponentialShaping()
+        pieces = robot.pieces
+        self.piece_body = np.array([p.body_index for p in pieces], dtype=np.int64)
+        self.piece_vertices = _pad([p.shape.vertices for p in pieces])  # body frames
+        self.n_pieces = len(pieces)
+        if self.objects:
+            self.object_vertices = _pad([o.vertices for o in self.objects])
+            self.object_bounds = np.stack([o.bounds for o in self.objects])  # (O, 2, 3)
+        else:
+            self.object_vertices = np.zeros((0, 1, 3))
+            self.object_bounds = np.zeros((0, 2, 3))
+        self.fixed = np.arange(len(self.objects))
+        self.interpolated: list[tuple[int, int]] = []
+        self.alpha = 1.0
+
+    # ------------------------------------------------------------------ environment
+    def set_environment(self, fixed, interpolated=(), alpha: float = 0.0) -> None:
+        """Environment of eq. (8): ``fixed`` object indices (V_k) and (parent, leaf) pairs at alpha."""
+        if not (0.0 <= alpha <= 1.0):
+            raise SettingsError(f"alpha must be in [0, 1]; got {alpha}")
+        self.fixed = np.asarray(sorted(set(int(i) for i in fixed)), dtype=np.int64)
+        self.interpolated = [(int(p), int(c)) for p, c in interpolated]
+        self.alpha = float(alpha)
+
+    # ------------------------------------------------------------------ queries
+    def place(self, Q: np.ndarray):
+        """Body poses (T, B, 4, 4) and world piece vertices (T, P, K, 3) for configurations Q."""
+        poses = self.robot.body_poses(Q)
+        X = poses[:, self.piece_body]  # (T, P, 4, 4)
+        verts = np.einsum("tpij,pkj->tpki", X[:, :, :3, :3], self.piece_vertices) + X[:, :, None, :3, 3]
+        return poses, verts
+
+    def query(self, Q, d_hat: float, *, margin: float | None = None) -> Contacts:
+        """All constraint rows for configurations Q (T, n) with safe distance d_hat (m)."""
+        t0 = time.perf_counter()
+        Q = np.atleast_2d(np.asarray(Q, dtype=float))
+        margin = self.settings.margin if margin is None else float(margin)
+        reach = d_hat + margin
+        poses, verts = self.place(Q)
+        lo, hi = verts.min(axis=2), verts.max(axis=2)  # (T, P, 3)
+        t_fk = time.perf_counter()
+        parts = []
+        # Fixed objects (eq. 9).
+        if self.fixed.size:
+            ob = self.object_bounds[self.fixed]
+            near = np.all(
+                (lo[:, :, None, :] <= ob[None, None, :, 1, :] + reach)
+                & (hi[:, :, None, :] >= ob[None, None, :, 0, :] - reach),
+                axis=3,
+            )
+            t_idx, p_idx, o_loc = np.nonzero(near)
+            if t_idx.size:
+                o_idx = self.fixed[o_loc]
+                res = self._polytope_pairs(
+                    verts[t_idx, p_idx], self.object_vertices[o_idx],
+                    [self.robot.pieces[p].shape for p in p_idx], [self.objects[o] for o in o_idx],
+                    poses, t_idx, p_idx,
+                )
+                keep = res[0] <= reach
+                parts.append(self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
+                                        FIXED, np.full(int(keep.sum()), d_hat)))
+        t_fixed = time.perf_counter()
+        # Interpolated objects (eq. 10): Frank-Wolfe per (parent, leaf), vectorized over pairs.
+        for parent, leaf in self.interpolated:
+            parts.append(self._interpolated_rows(Q, poses, verts, lo, hi, parent, leaf, d_hat, reach))
+        t_interp = time.perf_counter()
+        # Self-collision.
+        if self.settings.self_collision and len(self.robot.self_pairs):
+            parts.append(self._self_rows(Q, poses, verts, d_hat, reach))
+        t_self = time.perf_counter()
+        out = Contacts.concatenate([p for p in parts if p is not None], self.robot.n_dof)
+        out.timings = {
+            "fk": t_fk - t0, "fixed": t_fixed - t_fk, "interpolated": t_interp - t_fixed,
+            "self": t_self - t_interp, "total": time.perf_counter() - t0,
+        }
+        return out
+
+    # ------------------------------------------------------------------ pieces of the query
+    def _polytope_pairs(self, va, vb, shapes_a, shapes_b, poses, t_idx, p_idx):
+        """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones."""
+        res, inter = gjk_distance(va, vb, rel_tol=self.settings.gjk_rel_tol)
+        dist, pa, normal = res.distance, res.point_a, res.normal
+        pb = res.point_b
+        for m in np.flatnonzero(inter):  # overlaps are rare on a feasible path
+            X_wa = poses[t_idx[m], self.piece_body[p_idx[m]]]
+            sb = shapes_b[m]
+            if isinstance(sb, ConvexObject):  # a world-frame obstacle
+                X_wb, shape_b = np.eye(4), sb
+            else:  # a second robot piece (self-collision): (shape, X_WB)
+                shape_b, X_wb = sb
+            X_ba = np.linalg.solve(X_wb, X_wa)
+            pen = sat_penetration(shapes_a[m], shape_b, X_ba)
+            R, t = X_wb[:3, :3], X_wb[:3, 3]
+            dist[m] = pen.distance[0]
+            pa[m] = R @ pen.point_a[0] + t
+            pb[m] = R @ pen.point_b[0] + t
+            normal[m] = R @ pen.normal[0]
+        return dist, pa, normal, pb
+
+    def _jacobian_rows(self, Q, poses, t_idx, bodies, points_w):
+        """Translational Jacobians (R, 3, n) of world points fixed on bodies at waypoints t_idx."""
+        R = t_idx.shape[0]
+        J = np.zeros((R, 3, self.robot.n_dof))
+        for t in np.unique(t_idx):
+            rows = np.flatnonzero(t_idx == t)
+            Xb = poses[t, bodies[rows]]
+            pb = np.einsum("rji,rj->ri", Xb[:, :3, :3], points_w[rows] - Xb[:, :3, 3])
+            J[rows] = self.robot.point_jacobians(Q[t], bodies[rows], pb)
+        return J
+
+    def _rows(self, Q, poses, t_idx, p_idx, o_idx, res, keep, kind, threshold):
+        dist, pa, normal = res[0][keep], res[1][keep], res[2][keep]
+        if t_idx.size == 0:
+            return None
+        J = self._jacobian_rows(Q, poses, t_idx, self.piece_body[p_idx], pa)
+        grad = np.einsum("rj,rjn->rn", normal, J)
+        return Contacts(t_idx, dist, threshold, grad, np.full(t_idx.size, kind), p_idx, o_idx, pa, normal)
+
+    def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, d_hat, reach):
+        v1, v2 = self.objects[parent], self.objects[leaf]
+        b = np.stack([np.minimum(v1.bounds[0], v2.bounds[0]), np.maximum(v1.bounds[1], v2.bounds[1])])
+        near = np.all((lo <= b[1] + reach) & (hi >= b[0] - reach), axis=2)
+        t_idx, p_idx = np.nonzero(near)
+        if t_idx.size == 0:
+            return None
+        a, f = self.alpha, self.shaping
+
+        def fun(x, rows):
+            s1, g1 = v1.signed_distance_and_gradient(x)
+            s2, g2 = v2.signed_distance_and_gradient(x)
+            w1, w2 = (1 - a) * f.derivative(s1), a * f.derivative(s2)
+            return (1 - a) * f.value(s1) + a * f.value(s2), w1[:, None] * g1 + w2[:, None] * g2
+
+        x, val, grad_x, _, _, _ = frank_wolfe_min(
+            fun, verts[t_idx, p_idx], gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter
+        )
+        thr = f.threshold(d_hat)
+        keep = val <= f.threshold(reach)
+        t_idx, p_idx, x, val, grad_x = t_idx[keep], p_idx[keep], x[keep], val[keep], grad_x[keep]
+        if t_idx.size == 0:
+            return None
+        J = self._jacobian_rows(Q, poses, t_idx, self.piece_body[p_idx], x)
+        grad = np.einsum("rj,rjn->rn", grad_x, J)
+        nrm = np.linalg.norm(grad_x, axis=1, keepdims=True)
+        return Contacts(t_idx, val, np.full(t_idx.size, thr), grad, np.full(t_idx.size, INTERPOLATED),
+                        p_idx, np.full(t_idx.size, leaf), x, grad_x / np.maximum(nrm, 1e-300))
+
+    def _self_rows(self, Q, poses, verts, d_hat, reach):
+        pairs = self.robot.self_pairs
+        T = Q.shape[0]
+        lo, hi = verts.min(axis=2), verts.max(axis=2)
+        i, j = pairs[:, 0], pairs[:, 1]
+        near = np.all((lo[:, i] <= hi[:, j] + reach) & (hi[:, i] >= lo[:, j] - reach), axis=2)  # (T, K)
+        t_idx, k_idx = np.nonzero(near)
+        if t_idx.size == 0:
+            return None
+        pi, pj = i[k_idx], j[k_idx]
+        shapes_b = [(self.robot.pieces[q].shape, poses[t, self.piece_body[q]]) for t, q in zip(t_idx, pj)]
+        dist, pa, normal, pb = self._polytope_pairs(
+            verts[t_idx, pi], verts[t_idx, pj], [self.robot.pieces[p].shape for p in pi], shapes_b,
+            poses, t_idx, pi,
+        )
+        keep = dist <= reach
+        t_idx, pi, pj = t_idx[keep], pi[keep], pj[keep]
+        if t_idx.size == 0:
+            return None
+        dist, pa, normal, pb = dist[keep], pa[keep], normal[keep], pb[keep]
+        Ja = self._jacobian_rows(Q, poses, t_idx, self.piece_body[pi], pa)
+        Jb = self._jacobian_rows(Q, poses, t_idx, self.piece_body[pj], pb)
+        grad = np.einsum("rj,rjn->rn", normal, Ja - Jb)
+        del T
+        return Contacts(t_idx, dist, np.full(t_idx.size, d_hat), grad, np.full(t_idx.size, SELF),
+                        pi, pj, pa, normal)
+
+    def clearance(self, Q, d_hat: float = 0.0) -> np.ndarray:
+        """Minimum constraint slack (value - threshold) per waypoint, (T,); +inf where no pair is near."""
+        c = self.query(Q, d_hat)
+        out = np.full(np.atleast_2d(Q).shape[0], np.inf)
+        np.minimum.at(out, c.waypoint, c.value - c.threshold)
+        return out

@@ -1,0 +1,350 @@
+"""The path optimisation problem of eqs. (7) and (8) as a Drake MathematicalProgram.
+
+Decision variables X_1..X_T (T x n). Cost: ``sum_t ||X_{t+1} - X_t||^2`` (eq. 7), optionally a
+Cartesian path-length term ``w sum_t ||p(X_{t+1}) - p(X_t)||^2`` of a frame, and for a pose goal a
+task-space cost on X_T. Start fixed, goal fixed (joint goal) or free (pose goal), joint limits.
+The collision constraint ``SDF^alpha_{V_k + V^l_k} >= d_hat`` (eq. 8, split as eqs. 9-10) is a
+real Drake evaluator (`CollisionConstraint`) whose environment (k, alpha) lives in the shared
+`CollisionModel` and is updated in place between subproblems. Because it is a Drake constraint,
+SNOPT or IPOPT can solve the very same program.
+
+Two views of the collision constraint:
+
+* Drake's: a fixed-size vector, one row per (free waypoint, robot piece) and per midpoint, the
+  minimum over objects of ``value - threshold`` (0 when nothing is near: inactive), with
+  analytic gradients through AutoDiffXd. Lower bound 0.
+* The SQP's (`CollisionConstraint.rows`): every near (sample, piece, object) pair as its own row,
+  which gives the QP more information than the min and no kinks. The SQP reaches it through the
+  ``fast_constraints`` hook keyed by the constraint's description.
+
+Samples between waypoints: with ``midpoints`` the constraint is also imposed at
+``(X_t + X_{t+1}) / 2``, its gradient split half and half, so the path cannot cut corners between
+waypoints as easily; the independent validator checks the path densely in the end.
+
+End states may sit closer to obstacles than d_hat (MoveIt goals 1-10 mm from objects). The
+threshold is ramped near the ends: waypoint at distance i (in steps) from an end whose clearance
+is c < d_hat gets ``min(d_hat, c_ramp + (d_hat - c_ramp) * i / ramp)`` with ``c_ramp = max(c, 0)``
+times 0.9; `PathProblem.end_handling` records what was done.
+"""
+
+from __future__ import annotations
+
+import logging
+import uuid
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
+from pydrake.solvers import MathematicalProgram
+
+from ccdrake.collision import CollisionModel
+from ccdrake.errors import ProblemError
+from ccdrake.scenes.model import PoseGoal, Scene
+
+log = logging.getLogger(__name__)
+
+
+def _rotation_log(R: np.ndarray) -> np.ndarray:
+    """Axis-angle vector of a rotation matrix (3,)."""
+    c = np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)
+    th = np.arccos(c)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if th < 1e-8:
+        return 0.5 * w
+    if np.pi - th < 1e-6:
+        # Near pi: axis from the symmetric part.
+        A = (R + np.eye(3)) / 2
+        axis = A[:, int(np.argmax(np.diag(A)))]
+        return th * axis / np.linalg.norm(axis)
+    return th / (2 * np.sin(th)) * w
+
+
+@dataclass
+class EndHandling:
+    """How the safe distance was relaxed near the fixed ends (reported in the result)."""
+
+    start_clearance: float
+    goal_clearance: float
+    ramp_waypoints: int
+    relaxed_start: bool
+    relaxed_goal: bool
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+class CollisionConstraint:
+    """The collision constraint of eq. (8) over all waypoints; see the module docstring."""
+
+    def __init__(self, problem: PathProblem) -> None:
+        self.problem = problem
+        self.description = f"ccdrake_collision_{uuid.uuid4().hex[:8]}"
+        self.last_contacts = None
+        self.n_evals = 0
+
+    # --- the SQP's view: all near pairs as rows, on the free variables
+    def rows(self, X_full: np.ndarray):
+        """Rows ``c + J dX >= 0`` at the full path X (T, n): c (R,), J sparse (R, T*n)."""
+        pb = self.problem
+        T, n = pb.T, pb.n
+        col = pb.collision
+        samples = [X_full]
+        weights = []
+        if pb.midpoints:
+            samples.append(0.5 * (X_full[:-1] + X_full[1:]))
+        Q = np.concatenate(samples)
+        ct = col.query(Q, pb.d_hat)
+        self.last_contacts = ct
+        self.n_evals += 1
+        w = ct.waypoint
+        is_mid = w >= T
+        thr_scale = pb.sample_threshold[w]  # ramped d_hat per sample, as a fraction
+        # Thresholds: fixed/self rows compare against d_hat_t; interpolated rows against f(d_hat_t).
+        d_t = pb.d_hat * thr_scale
+        thr = np.where(ct.kind == 1, np.asarray(col.shaping.value(d_t)), d_t)
+        c = ct.value - thr
+        # Drop rows of samples that do not depend on free variables.
+        a = np.where(is_mid, w - T, w)
+        b = np.where(is_mid, w - T + 1, w)
+        keep = pb.free_mask[a] | pb.free_mask[b]
+        c, g, a, b, is_mid = c[keep], ct.grad[keep], a[keep], b[keep], is_mid[keep]
+        R = c.shape[0]
+        wa = np.where(is_mid, 0.5, 1.0)
+        rows = np.repeat(np.arange(R), n)
+        cols_a = (a[:, None] * n + np.arange(n)).ravel()
+        data_a = (g * wa[:, None]).ravel()
+        mid_rows = np.flatnonzero(is_mid)
+        rows_b = np.repeat(mid_rows, n)
+        cols_b = (b[mid_rows, None] * n + np.arange(n)).ravel()
+        data_b = (0.5 * g[mid_rows]).ravel()
+        J = sp.csr_matrix(
+            (np.concatenate([data_a, data_b]), (np.concatenate([rows, rows_b]), np.concatenate([cols_a, cols_b]))),
+            shape=(R, T * n),
+        )
+        del weights
+        return c, J
+
+    # --- Drake's view: fixed size, min over objects per (sample, piece)
+    def num_outputs(self) -> int:
+        pb = self.problem
+        n_samples = pb.T + (pb.T - 1 if pb.midpoints else 0)
+        return n_samples * pb.collision.n_pieces
+
+    def drake_eval(self, x):
+        """Value (and AutoDiff gradient) of the fixed-size constraint vector at flat x (T*n)."""
+        pb = self.problem
+        autodiff = x.dtype == object
+        xv = ExtractValue(x).reshape(-1) if autodiff else np.asarray(x, dtype=float)
+        c, J = self.rows(xv.reshape(pb.T, pb.n))
+        ct = self.last_contacts
+        # Map each row to its (sample, piece) slot and take the min.
+        n_slots = self.num_outputs()
+        out = np.full(n_slots, pb.collision.settings.margin)
+        Jout = np.zeros((n_slots, pb.T * pb.n))
+        w = ct.waypoint
+        a = np.where(w >= pb.T, w - pb.T, w)
+        b = np.where(w >= pb.T, w - pb.T + 1, w)
+        keep = pb.free_mask[a] | pb.free_mask[b]
+        slot = (w[keep] * pb.collision.n_pieces + ct.piece[keep]).astype(np.int64)
+        order = np.argsort(c, kind="stable")
+        slots, first = np.unique(slot[order], return_index=True)
+        best = order[first]  # the row with the smallest value in each slot
+        out[slots] = c[best]
+        Jout[slots] = J[best].toarray()
+        if not autodiff:
+            return out
+        return InitializeAutoDiff(out, Jout @ ExtractGradient(x))
+
+
+class PathProblem:
+    """Eq. (7)/(8) for one scene: a Drake MathematicalProgram plus the NLP the SQP iterates on.
+
+    scene, robot (`ccdrake.robots.RobotModel`), collision (`CollisionModel`, environment set by the
+    planner), T waypoints, d_hat safe distance (m).
+    """
+
+    def __init__(
+        self,
+        scene: Scene,
+        robot,
+        collision: CollisionModel,
+        T: int,
+        d_hat: float,
+        *,
+        midpoints: bool = True,
+        end_ramp: int = 3,
+        path_length_weight: float = 0.0,
+        path_length_frame: str = "panda_hand_tcp",
+        start_clearance: float = np.inf,
+        goal_clearance: float = np.inf,
+    ) -> None:
+        if T < 3:
+            raise ProblemError(f"the path needs at least 3 waypoints; got T={T}")
+        self.scene, self.robot, self.collision = scene, robot, collision
+        self.T, self.n = int(T), robot.n_dof
+        self.d_hat = float(d_hat)
+        self.midpoints = bool(midpoints)
+        self.pose_goal = scene.goal if isinstance(scene.goal, PoseGoal) else None
+        self.path_length_weight = float(path_length_weight)
+        self.path_length_frame = path_length_frame
+        T, n = self.T, self.n
+        self.free_mask = np.ones(T, dtype=bool)
+        self.free_mask[0] = False
+        if self.pose_goal is None:
+            self.free_mask[-1] = False
+        # Ramped thresholds near the ends (fractions of d_hat), for waypoints then midpoints.
+        frac = np.ones(T)
+        ramp = max(int(end_ramp), 1)
+        relaxed = []
+        for clearance, idx in ((start_clearance, np.arange(T)), (goal_clearance, np.arange(T)[::-1])):
+            if np.isfinite(clearance) and clearance < self.d_hat:
+                c0 = 0.9 * max(clearance, 0.0) / self.d_hat
+                steps = np.arange(T)
+                f = np.minimum(1.0, c0 + (1 - c0) * steps / ramp)
+                frac[idx] = np.minimum(frac[idx], f)
+                relaxed.append(True)
+            else:
+                relaxed.append(False)
+        mid = 0.5 * (frac[:-1] + frac[1:])
+        self.sample_threshold = np.concatenate([frac, mid])
+        self.end_handling = EndHandling(float(start_clearance), float(goal_clearance), ramp, *relaxed)
+        # --- the Drake program
+        prog = MathematicalProgram()
+        X = prog.NewContinuousVariables(T, n, "X")
+        self.prog, self.X = prog, X
+        L = sp.diags([np.r_[1.0, 2.0 * np.ones(T - 2), 1.0], -np.ones(T - 1), -np.ones(T - 1)], [0, 1, -1])
+        self.H_smooth = sp.kron(L, sp.eye(n), format="csc") * 2.0  # Hessian of eq. (7)
+        prog.AddQuadraticCost(self.H_smooth.toarray(), np.zeros(T * n), X.reshape(-1), is_convex=True)
+        for t in range(T):
+            prog.AddBoundingBoxConstraint(robot.lower, robot.upper, X[t])
+        prog.AddBoundingBoxConstraint(scene.start, scene.start, X[0])
+        if self.pose_goal is None:
+            prog.AddBoundingBoxConstraint(scene.goal, scene.goal, X[-1])
+        else:
+            prog.AddCost(self._pose_cost_drake, X[-1], description="ccdrake_pose_goal")
+        self.constraint = CollisionConstraint(self)
+        m = self.constraint.num_outputs()
+        self.collision_binding = prog.AddConstraint(
+            self.constraint.drake_eval, np.zeros(m), np.full(m, np.inf), X.reshape(-1),
+            description=self.constraint.description,
+        )
+
+    # ------------------------------------------------------------------ initial path
+    def straight_line(self, goal_q=None) -> np.ndarray:
+        """Initial path ignoring collisions: linear in joint space (Algorithm 2, line 3)."""
+        q1 = self.scene.goal if goal_q is None else goal_q
+        s = np.linspace(0, 1, self.T)[:, None]
+        return (1 - s) * self.scene.start + s * np.asarray(q1, dtype=float)
+
+    # ------------------------------------------------------------------ task-space terms
+    def _pose_residual(self, q):
+        g = self.pose_goal
+        X = self.robot.frame_pose(q, g.frame)
+        Jw = self.robot.frame_jacobian(q, g.frame)  # rows: angular, translational
+        rp = X[:3, 3] - g.pose[:3, 3]
+        rr = _rotation_log(X[:3, :3] @ g.pose[:3, :3].T)
+        wp, wo = np.sqrt(g.position_weight), np.sqrt(g.orientation_weight)
+        r = np.concatenate([wp * rp, wo * rr])
+        J = np.vstack([wp * Jw[3:], wo * Jw[:3]])  # small-angle Jacobian of the log map
+        return r, J
+
+    def _pose_cost_drake(self, q):
+        autodiff = q.dtype == object
+        qv = ExtractValue(q).reshape(-1) if autodiff else np.asarray(q, dtype=float)
+        r, J = self._pose_residual(qv)
+        val = 0.5 * float(r @ r)
+        if not autodiff:
+            return val
+        grad = J.T @ r
+        return InitializeAutoDiff(np.array([val]), grad[None, :] @ ExtractGradient(q))[0]
+
+    # ------------------------------------------------------------------ the NLP view (NlpModel)
+    def nlp(self) -> PathNlp:
+        return PathNlp(self)
+
+
+class PathNlp:
+    """`ccdrake.solvers.sqp.NlpModel` of the path problem over the free waypoints only.
+
+    Variables: the free waypoints stacked waypoint-major (so the QPs are banded). Cost: eq. (7)
+    exactly, plus Gauss-Newton models of the pose-goal and path-length terms.
+    """
+
+    def __init__(self, problem: PathProblem) -> None:
+        self.pb = problem
+        T, n = problem.T, problem.n
+        self.free = np.flatnonzero(problem.free_mask)
+        self.cols = (self.free[:, None] * n + np.arange(n)).ravel()
+        self.n = self.cols.size
+        self.lower = np.tile(problem.robot.lower, self.free.size)
+        self.upper = np.tile(problem.robot.upper, self.free.size)
+        H = problem.H_smooth
+        self.H = H[self.cols][:, self.cols].tocsc()
+        fixed_cols = np.setdiff1d(np.arange(T * n), self.cols)
+        self.H_fx = H[self.cols][:, fixed_cols].tocsc()
+        self.fixed_cols = fixed_cols
+        self._template = problem.straight_line() if problem.pose_goal is None else None
+        self.base = np.zeros((T, n))
+        self.base[0] = problem.scene.start
+        if problem.pose_goal is None:
+            self.base[-1] = problem.scene.goal
+
+    def full(self, x: np.ndarray) -> np.ndarray:
+        X = self.base.copy().reshape(-1)
+        X[self.cols] = x
+        return X.reshape(self.pb.T, self.pb.n)
+
+    def reduce(self, X: np.ndarray) -> np.ndarray:
+        return np.asarray(X, dtype=float).reshape(-1)[self.cols]
+
+    def cost(self, x):
+        X = self.full(x).reshape(-1)
+        xf = X[self.fixed_cols]
+        g = self.H @ x + self.H_fx @ xf
+        val = 0.5 * float(x @ (self.H @ x)) + float(x @ (self.H_fx @ xf)) + 0.5 * float(
+            xf @ (self.pb.H_smooth[self.fixed_cols][:, self.fixed_cols] @ xf))
+        H = self.H
+        pb = self.pb
+        extra = []
+        if pb.pose_goal is not None:
+            r, J = pb._pose_residual(X[-pb.n:])
+            val += 0.5 * float(r @ r)
+            Jf = np.zeros((J.shape[0], self.n))
+            Jf[:, -pb.n:] = J
+            g = g + Jf.T @ r
+            extra.append(sp.csr_matrix(Jf))
+        if pb.path_length_weight > 0:
+            v, gg, HH = self._path_length(X.reshape(pb.T, pb.n))
+            val += v
+            g = g + gg
+            H = H + HH
+        for Jf in extra:
+            H = H + (Jf.T @ Jf)
+        return val, g, sp.csc_matrix(H)
+
+    def _path_length(self, X):
+        pb = self.pb
+        w = pb.path_length_weight
+        P = np.stack([pb.robot.frame_pose(q, pb.path_length_frame)[:3, 3] for q in X])
+        Jp = np.stack([pb.robot.frame_jacobian(q, pb.path_length_frame)[3:] for q in X])  # (T, 3, n)
+        r = P[1:] - P[:-1]
+        val = w * float((r * r).sum())
+        T, n = pb.T, pb.n
+        gfull = np.zeros((T, n))
+        gfull[1:] += 2 * w * np.einsum("tj,tjn->tn", r, Jp[1:])
+        gfull[:-1] -= 2 * w * np.einsum("tj,tjn->tn", r, Jp[:-1])
+        rows, cols, data = [], [], []
+        for t in range(T - 1):
+            Jr = np.zeros((3, T * n))
+            Jr[:, (t + 1) * n:(t + 2) * n] = Jp[t + 1]
+            Jr[:, t * n:(t + 1) * n] = -Jp[t]
+            rows.append(sp.csr_matrix(Jr))
+        Jr = sp.vstack(rows).tocsc()[:, self.cols]
+        return val, gfull.reshape(-1)[self.cols], (2 * w) * (Jr.T @ Jr)
+
+    def constraints(self, x):
+        c, J = self.pb.constraint.rows(self.full(x))
+        J = J.tocsc()[:, self.cols]
+        R = c.shape[0]
+        return c, J, np.zeros(R), np.full(R, np.inf)

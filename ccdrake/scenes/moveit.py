@@ -1,0 +1,763 @@
+"""MoveIt scenes: a moveit_msgs/PlanningScene plus a MotionPlanRequest (YAML) -> Scene.
+
+This is the format of MotionBenchMaker (Chamzas et al., RA-L 2022). What is read:
+
+- ``world.collision_objects``: SolidPrimitive boxes (``dimensions`` full extents x, y, z),
+  spheres (``[radius]``), cylinders (``[height, radius]`` along local z) and inline meshes
+  (``vertices`` / ``triangles``, written once to an OBJ file in the cache keyed by content).
+  Each primitive pose is composed with the object's ``pose`` when the message has one, and with
+  the object's header frame (the world, a fixed frame, the robot base).
+- ``robot_state.attached_collision_objects`` of the scene and of the request's ``start_state``:
+  one shape on a Franka link, posed in that link's frame or in the world (or another link)
+  frame, the latter converted with the link pose at the start state; ``touch_links`` kept.
+- The request's ``start_state.joint_state`` (over the scene's ``robot_state``): panda_joint1..7
+  in that order, ``panda_finger_joint1`` -> ``finger_opening``; and
+  ``goal_constraints[0]``: joint constraints -> joint goal, or a position plus orientation
+  constraint on one link -> PoseGoal.
+
+Fields that do not change the geometry (allowed collision matrix, workspace, planner id, ...) are
+ignored. Anything that would (octomaps, planes, cones, REMOVE/MOVE operations) is rejected with a
+ProblemError naming the file, the key and the value.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import math
+import os
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ccdrake.errors import ProblemError
+from ccdrake.scenes.model import (
+    AttachedObject,
+    Box,
+    Cylinder,
+    MeshShape,
+    Obstacle,
+    PoseGoal,
+    Scene,
+    Sphere,
+)
+from ccdrake.scenes.yaml_io import (
+    FRANKA_FINGER_MAX,
+    FRANKA_LINKS,
+    _fail,
+    _is_number,
+    _show,
+    check_scene_states,
+    make_pose,
+    quaternion_to_matrix,
+    read_yaml,
+    rpy_to_matrix,
+    unit_quaternion,
+)
+
+logger = logging.getLogger(__name__)
+
+ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
+FINGER_JOINTS = ("panda_finger_joint1", "panda_finger_joint2")
+#: Frame names taken as the world (planning) frame.
+WORLD_FRAMES = ("", "world", "/world")
+#: Frame of the robot base (the Scene's world: the Franka stands at the origin).
+BASE_FRAME = "panda_link0"
+#: Sub-folder of the ccdrake cache where inline meshes are written as OBJ files.
+MESH_CACHE = "moveit_meshes"
+#: SolidPrimitive type codes (moveit_msgs / shape_msgs).
+_PRIMITIVE_CODES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}
+ENV_MBM_DIR = "CCDRAKE_MBM_DIR"
+
+# Franka Panda kinematic chain: (parent, child, xyz, rpy, joint) with joint the index into the
+# configuration (0..6), "finger+" / "finger-" (prismatic along +/-y) or None (fixed). Values are
+# the joint origins of the Franka description (franka_ros / example-robot-data panda.urdf).
+_FRANKA_CHAIN = (
+    ("panda_link0", "panda_link1", (0, 0, 0.333), (0, 0, 0), 0),
+    ("panda_link1", "panda_link2", (0, 0, 0), (-math.pi / 2, 0, 0), 1),
+    ("panda_link2", "panda_link3", (0, -0.316, 0), (math.pi / 2, 0, 0), 2),
+    ("panda_link3", "panda_link4", (0.0825, 0, 0), (math.pi / 2, 0, 0), 3),
+    ("panda_link4", "panda_link5", (-0.0825, 0.384, 0), (-math.pi / 2, 0, 0), 4),
+    ("panda_link5", "panda_link6", (0, 0, 0), (math.pi / 2, 0, 0), 5),
+    ("panda_link6", "panda_link7", (0.088, 0, 0), (math.pi / 2, 0, 0), 6),
+    ("panda_link7", "panda_link8", (0, 0, 0.107), (0, 0, 0), None),
+    ("panda_link8", "panda_hand", (0, 0, 0), (0, 0, -math.pi / 4), None),
+    ("panda_hand", "panda_hand_tcp", (0, 0, 0.1034), (0, 0, 0), None),
+    ("panda_hand", "panda_leftfinger", (0, 0, 0.0584), (0, 0, 0), "finger+"),
+    ("panda_hand", "panda_rightfinger", (0, 0, 0.0584), (0, 0, 0), "finger-"),
+)
+
+
+def franka_link_poses(q: np.ndarray, finger_opening: float = 0.04) -> dict[str, np.ndarray]:
+    """Forward kinematics of the Franka Panda: link name -> (4, 4) X_BL (B = panda_link0).
+
+    q : (7,) arm joint angles, rad. finger_opening : each finger's joint position, m.
+    Pure numpy, so the MoveIt loader needs no robot model for world-frame attached objects.
+    """
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if q.shape != (7,):
+        raise ProblemError(f"Franka forward kinematics needs 7 joint angles; got shape {q.shape}")
+    poses = {"panda_link0": np.eye(4)}
+    for parent, child, xyz, rpy, joint in _FRANKA_CHAIN:
+        X = poses[parent] @ make_pose(
+            rpy_to_matrix(np.asarray(rpy, dtype=float)), np.asarray(xyz, dtype=float)
+        )
+        if isinstance(joint, int):
+            c, s = math.cos(q[joint]), math.sin(q[joint])
+            X = X @ make_pose(np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]), np.zeros(3))
+        elif joint == "finger+":
+            X = X @ make_pose(np.eye(3), np.array([0, finger_opening, 0]))
+        elif joint == "finger-":
+            X = X @ make_pose(np.eye(3), np.array([0, -finger_opening, 0]))
+        poses[child] = X
+    return poses
+
+
+# --------------------------------------------------------------------------------------------
+# message field readers
+
+
+def _get(ctx: str, key: str, d: Any, name: str, default: Any = None, required: bool = False):
+    if not isinstance(d, Mapping):
+        raise _fail(ctx, key, "expected a mapping", d)
+    if name not in d or d[name] is None:
+        if required:
+            raise ProblemError(f"{ctx}: key '{key + '.' if key else ''}{name}': missing (required)")
+        return default
+    return d[name]
+
+
+def _list(ctx: str, key: str, value: Any) -> list:
+    if value is None:
+        return []
+    if not isinstance(value, (list, tuple)):
+        raise _fail(ctx, key, "expected a list", value)
+    return list(value)
+
+
+def _numbers(ctx: str, key: str, value: Any, n: int | None = None, names=None) -> np.ndarray:
+    """A list of numbers, or a mapping with the keys ``names`` (geometry_msgs style)."""
+    if isinstance(value, Mapping) and names is not None:
+        missing = [k for k in names if k not in value]
+        if missing:
+            raise _fail(ctx, key, f"expected keys {list(names)} (missing {missing})", value)
+        value = [value[k] for k in names]
+    if not isinstance(value, (list, tuple)) or (n is not None and len(value) != n):
+        raise _fail(ctx, key, f"expected {n if n is not None else 'a list of'} numbers", value)
+    if not all(_is_number(v) for v in value):
+        raise _fail(ctx, key, "expected numbers", value)
+    arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise _fail(ctx, key, "expected finite numbers (no NaN or inf)", value)
+    return arr
+
+
+def _msg_pose(ctx: str, key: str, value: Any) -> np.ndarray:
+    """geometry_msgs/Pose (position + orientation, lists or x/y/z/w mappings) -> (4, 4)."""
+    if value is None:
+        return np.eye(4)
+    p = _numbers(ctx, f"{key}.position", _get(ctx, key, value, "position", [0, 0, 0]), 3, "xyz")
+    o = _get(ctx, key, value, "orientation", [0, 0, 0, 1])
+    if isinstance(o, Mapping):
+        o = _numbers(ctx, f"{key}.orientation", o, 4, "xyzw").tolist()
+    q = unit_quaternion(ctx, f"{key}.orientation", o)
+    return make_pose(quaternion_to_matrix(q), p)
+
+
+def _msg_transform(ctx: str, key: str, value: Any) -> np.ndarray:
+    """geometry_msgs/Transform (translation + rotation) -> (4, 4)."""
+    t = _numbers(
+        ctx, f"{key}.translation", _get(ctx, key, value, "translation", [0, 0, 0]), 3, "xyz"
+    )
+    r = _get(ctx, key, value, "rotation", [0, 0, 0, 1])
+    if isinstance(r, Mapping):
+        r = _numbers(ctx, f"{key}.rotation", r, 4, "xyzw").tolist()
+    return make_pose(quaternion_to_matrix(unit_quaternion(ctx, f"{key}.rotation", r)), t)
+
+
+def _primitive(ctx: str, key: str, prim: Any):
+    kind = _get(ctx, key, prim, "type", required=True)
+    if isinstance(kind, int) and not isinstance(kind, bool):
+        kind = _PRIMITIVE_CODES.get(kind, kind)
+    if isinstance(kind, str):
+        kind = kind.lower()
+    if kind not in ("box", "sphere", "cylinder"):
+        raise _fail(ctx, f"{key}.type", "supported primitive types are box, sphere, cylinder", kind)
+    dims = _numbers(ctx, f"{key}.dimensions", _get(ctx, key, prim, "dimensions", required=True))
+    need = {"box": 3, "sphere": 1, "cylinder": 2}[kind]
+    if dims.shape != (need,):
+        layout = {"box": "[x, y, z]", "sphere": "[radius]", "cylinder": "[height, radius]"}[kind]
+        raise _fail(
+            ctx, f"{key}.dimensions", f"a {kind} needs {need} dimensions {layout}", dims.tolist()
+        )
+    if np.any(dims <= 0):
+        raise _fail(ctx, f"{key}.dimensions", "dimensions must be positive (metres)", dims.tolist())
+    if kind == "box":
+        return Box(tuple(float(v) for v in dims))
+    if kind == "sphere":
+        return Sphere(radius=float(dims[0]))
+    return Cylinder(radius=float(dims[1]), length=float(dims[0]))
+
+
+def _mesh(ctx: str, key: str, mesh: Any, cache: Path | None) -> MeshShape:
+    """shape_msgs/Mesh -> OBJ file in the cache, named by a hash of its content."""
+    raw_v = _list(ctx, f"{key}.vertices", _get(ctx, key, mesh, "vertices", required=True))
+    raw_t = _list(ctx, f"{key}.triangles", _get(ctx, key, mesh, "triangles", required=True))
+    if len(raw_v) < 3 or not raw_t:
+        raise _fail(
+            ctx,
+            key,
+            "a mesh needs at least 3 vertices and 1 triangle",
+            {"vertices": len(raw_v), "triangles": len(raw_t)},
+        )
+    verts = np.array(
+        [_numbers(ctx, f"{key}.vertices[{i}]", v, 3, "xyz") for i, v in enumerate(raw_v)]
+    )
+    tris = []
+    for i, t in enumerate(raw_t):
+        idx = t.get("vertex_indices") if isinstance(t, Mapping) else t
+        if (
+            not isinstance(idx, (list, tuple))
+            or len(idx) != 3
+            or not all(isinstance(j, int) and not isinstance(j, bool) for j in idx)
+        ):
+            raise _fail(ctx, f"{key}.triangles[{i}]", "expected 3 integer vertex indices", t)
+        tris.append(idx)
+    tris_arr = np.asarray(tris, dtype=np.int64)
+    bad = np.flatnonzero(np.any((tris_arr < 0) | (tris_arr >= len(verts)), axis=1))
+    if bad.size:
+        raise _fail(
+            ctx,
+            f"{key}.triangles[{bad[0]}]",
+            f"vertex index out of range 0..{len(verts) - 1}",
+            tris[bad[0]],
+        )
+    digest = hashlib.sha256(
+        verts.astype("<f8").tobytes() + tris_arr.astype("<i8").tobytes()
+    ).hexdigest()[:20]
+    if cache is None:
+        from ccdrake.cache import cache_dir
+
+        cache = cache_dir(MESH_CACHE)
+    cache.mkdir(parents=True, exist_ok=True)
+    path = cache / f"{digest}.obj"
+    if not path.is_file():
+        lines = [f"# written by ccdrake.scenes.moveit from {ctx} ({key})"]
+        lines += [f"v {x!r} {y!r} {z!r}" for x, y, z in verts.tolist()]
+        lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in tris_arr.tolist()]
+        tmp = path.with_suffix(f".tmp{os.getpid()}")
+        tmp.write_text("\n".join(lines) + "\n", encoding="ascii")
+        tmp.replace(path)
+    return MeshShape(path=str(path.resolve()), scale=1.0)
+
+
+def _object_shapes(
+    ctx: str, key: str, obj: Any, cache: Path | None
+) -> list[tuple[Any, np.ndarray]]:
+    """All (shape, X_object_shape) of a CollisionObject, composed with its ``pose`` if any."""
+    op = _get(ctx, key, obj, "operation", 0)
+    if op not in (0, "ADD", "add", b"\x00"):
+        raise _fail(ctx, f"{key}.operation", "only ADD (0) collision objects are supported", op)
+    planes = _list(ctx, f"{key}.planes", _get(ctx, key, obj, "planes"))
+    if planes:
+        raise _fail(
+            ctx, f"{key}.planes", "plane collision objects are not supported (unbounded)", planes
+        )
+    X_obj = _msg_pose(ctx, f"{key}.pose", _get(ctx, key, obj, "pose"))
+    out = []
+    for kind, pose_key, reader in (
+        ("primitives", "primitive_poses", _primitive),
+        ("meshes", "mesh_poses", None),
+    ):
+        shapes = _list(ctx, f"{key}.{kind}", _get(ctx, key, obj, kind))
+        poses = _list(ctx, f"{key}.{pose_key}", _get(ctx, key, obj, pose_key))
+        if len(shapes) != len(poses):
+            raise _fail(
+                ctx,
+                f"{key}.{pose_key}",
+                f"expected one pose per entry of '{kind}' ({len(shapes)})",
+                f"{len(poses)} poses",
+            )
+        for i, (s, p) in enumerate(zip(shapes, poses)):
+            shape = (
+                reader(ctx, f"{key}.{kind}[{i}]", s)
+                if reader
+                else _mesh(ctx, f"{key}.{kind}[{i}]", s, cache)
+            )
+            out.append((shape, X_obj @ _msg_pose(ctx, f"{key}.{pose_key}[{i}]", p)))
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# the loader
+
+
+def _read_mapping(path: Path, what: str) -> Mapping:
+    data = read_yaml(path)
+    if not isinstance(data, Mapping):
+        raise ProblemError(f"{path}: expected a {what} mapping at the top level; got {_show(data)}")
+    return data
+
+
+def _joint_state(ctx: str, key: str, js: Any) -> dict[str, float]:
+    if js is None:
+        return {}
+    names = _list(ctx, f"{key}.name", _get(ctx, key, js, "name"))
+    pos = _list(ctx, f"{key}.position", _get(ctx, key, js, "position"))
+    if len(names) != len(pos):
+        raise _fail(ctx, f"{key}.position", f"expected one position per name ({len(names)})", pos)
+    out: dict[str, float] = {}
+    for i, (n, p) in enumerate(zip(names, pos)):
+        if n not in ARM_JOINTS + FINGER_JOINTS:
+            raise _fail(
+                ctx,
+                f"{key}.name[{i}]",
+                f"expected a Panda joint, one of {list(ARM_JOINTS + FINGER_JOINTS)}",
+                n,
+            )
+        if not _is_number(p) or not math.isfinite(float(p)):
+            raise _fail(ctx, f"{key}.position[{i}]", f"expected a finite number for {n}", p)
+        out[n] = float(p)
+    return out
+
+
+def _base_pose(ctx: str, scene_msg: Mapping) -> np.ndarray:
+    """X_WB, the robot base in the world, from the virtual joint of ``robot_state``."""
+    mdj = _get(ctx, "robot_state", scene_msg.get("robot_state") or {}, "multi_dof_joint_state")
+    if not mdj:
+        return np.eye(4)
+    transforms = _list(ctx, "robot_state.multi_dof_joint_state.transforms", mdj.get("transforms"))
+    if len(transforms) > 1:
+        raise _fail(
+            ctx,
+            "robot_state.multi_dof_joint_state.transforms",
+            "expected at most one (the virtual joint)",
+            transforms,
+        )
+    if not transforms:
+        return np.eye(4)
+    return _msg_transform(ctx, "robot_state.multi_dof_joint_state.transforms[0]", transforms[0])
+
+
+def _fixed_frames(ctx: str, scene_msg: Mapping) -> dict[str, np.ndarray]:
+    """Frame name -> X_WF for the world frames and ``fixed_frame_transforms``."""
+    frames = {f: np.eye(4) for f in WORLD_FRAMES}
+    for i, t in enumerate(
+        _list(ctx, "fixed_frame_transforms", scene_msg.get("fixed_frame_transforms"))
+    ):
+        key = f"fixed_frame_transforms[{i}]"
+        child = _get(ctx, key, t, "child_frame_id", required=True)
+        parent = (_get(ctx, key, t, "header", {}) or {}).get("frame_id", "")
+        if parent not in frames:
+            raise _fail(
+                ctx,
+                f"{key}.header.frame_id",
+                f"parent frame must be one of {sorted(frames)}",
+                parent,
+            )
+        frames[str(child)] = frames[parent] @ _msg_transform(
+            ctx, f"{key}.transform", _get(ctx, key, t, "transform", {})
+        )
+    return frames
+
+
+def _frame_in_base(ctx, key, frame, frames, X_WB, link_poses) -> np.ndarray:
+    """X_BF for a header frame: a world/fixed frame, or a Franka link at the start state."""
+    if frame in frames:
+        return np.linalg.inv(X_WB) @ frames[frame]
+    if frame in link_poses:
+        return link_poses[frame]
+    raise _fail(
+        ctx,
+        key,
+        f"unknown frame; expected a world frame {list(WORLD_FRAMES)}, a fixed frame "
+        "or a Franka link",
+        frame,
+    )
+
+
+def from_moveit(
+    scene_yaml: str | Path,
+    request_yaml: str | Path,
+    *,
+    name: str | None = None,
+    safe_distance: float = 0.005,
+    check_states: bool = False,
+    mesh_cache: str | Path | None = None,
+) -> Scene:
+    """A Scene from a moveit_msgs/PlanningScene YAML and a MotionPlanRequest YAML.
+
+    Parameters
+    ----------
+    scene_yaml, request_yaml : the two files (e.g. MotionBenchMaker ``sceneNNNN.yaml`` and
+        ``requestNNNN.yaml``).
+    name : scene name (default ``<folder>/<scene file stem>``).
+    safe_distance : d_hat of eq. (7) for this problem, m (MoveIt files carry none).
+    check_states : also check start and goal against joint limits and for collision with the
+        project's validator (raises ProblemError). Off by default: MoveIt data were validated
+        with another robot model, so callers count disagreements (``state_problems``) instead.
+    mesh_cache : folder for inline meshes (default: ``<ccdrake cache>/moveit_meshes``).
+
+    The robot base (panda_link0) is the Scene's world frame; objects given in the world frame
+    are moved by the inverse virtual-joint transform when the base is not at the world origin.
+    """
+    scene_path, request_path = Path(scene_yaml).expanduser(), Path(request_yaml).expanduser()
+    sctx, rctx = str(scene_path), str(request_path)
+    scene_msg = _read_mapping(scene_path, "moveit_msgs/PlanningScene")
+    request = _read_mapping(request_path, "moveit_msgs/MotionPlanRequest")
+    cache = Path(mesh_cache) if mesh_cache is not None else None
+
+    model = scene_msg.get("robot_model_name")
+    if model not in (None, "") and "panda" not in str(model).lower():
+        raise _fail(sctx, "robot_model_name", "only the Franka Panda (panda) is supported", model)
+    group = request.get("group_name")
+    if group not in (None, "", "panda_arm", "panda_manipulator"):
+        raise _fail(rctx, "group_name", "expected the panda_arm group", group)
+
+    # --- start state: the scene's robot state, overridden by the request's start state
+    joints = _joint_state(
+        sctx, "robot_state.joint_state", (scene_msg.get("robot_state") or {}).get("joint_state")
+    )
+    start_msg = request.get("start_state") or {}
+    joints.update(_joint_state(rctx, "start_state.joint_state", start_msg.get("joint_state")))
+    missing = [j for j in ARM_JOINTS if j not in joints]
+    if missing:
+        raise ProblemError(f"{rctx}: key 'start_state.joint_state.name': missing joints {missing}")
+    start = np.array([joints[j] for j in ARM_JOINTS])
+    finger = joints.get("panda_finger_joint1", joints.get("panda_finger_joint2", FRANKA_FINGER_MAX))
+    if not 0.0 <= finger <= FRANKA_FINGER_MAX:
+        clamped = min(max(finger, 0.0), FRANKA_FINGER_MAX)
+        logger.info(
+            "%s: finger joint %.4g m outside [0, %.2g]; clamped to %.4g "
+            "(as MoveIt's enforceBounds)",
+            rctx,
+            finger,
+            FRANKA_FINGER_MAX,
+            clamped,
+        )
+        finger = clamped
+
+    X_WB = _base_pose(sctx, scene_msg)
+    frames = _fixed_frames(sctx, scene_msg)
+    link_poses = franka_link_poses(start, finger)
+    frames_base = dict(frames)  # world-like frames; panda_link0 is handled as a link (X_BB = I)
+
+    # --- world obstacles
+    world = scene_msg.get("world") or {}
+    if not isinstance(world, Mapping):
+        raise _fail(sctx, "world", "expected a mapping", world)
+    octo = world.get("octomap")
+    if isinstance(octo, Mapping) and (octo.get("octomap") or {}).get("data"):
+        raise _fail(
+            sctx,
+            "world.octomap",
+            "octomaps are not supported; convert them to boxes or meshes",
+            "<octomap data>",
+        )
+    obstacles: list[Obstacle] = []
+    seen: dict[str, str] = {}
+    for i, obj in enumerate(_list(sctx, "world.collision_objects", world.get("collision_objects"))):
+        key = f"world.collision_objects[{i}]"
+        oid = str(_get(sctx, key, obj, "id", required=True))
+        frame = ((obj.get("header") or {}).get("frame_id", "")) if isinstance(obj, Mapping) else ""
+        X_BF = _frame_in_base(sctx, f"{key}.header.frame_id", frame, frames_base, X_WB, link_poses)
+        parts = _object_shapes(sctx, key, obj, cache)
+        if not parts:
+            raise _fail(sctx, key, "a collision object needs at least one primitive or mesh", oid)
+        for k, (shape, X_FS) in enumerate(parts):
+            pid = oid if len(parts) == 1 else f"{oid}/{k}"
+            if pid in seen:
+                raise _fail(sctx, f"{key}.id", f"duplicate object id (also {seen[pid]})", oid)
+            seen[pid] = key
+            obstacles.append(Obstacle(id=pid, shape=shape, pose=X_BF @ X_FS))
+
+    # --- attached object (scene robot_state, then the request's start state, which wins by id)
+    entries: dict[str, tuple[str, int, Any]] = {}
+    for ctx, root_key, state in (
+        (sctx, "robot_state", scene_msg.get("robot_state") or {}),
+        (rctx, "start_state", start_msg),
+    ):
+        for i, aco in enumerate(
+            _list(
+                ctx,
+                f"{root_key}.attached_collision_objects",
+                state.get("attached_collision_objects"),
+            )
+        ):
+            obj = _get(
+                ctx, f"{root_key}.attached_collision_objects[{i}]", aco, "object", required=True
+            )
+            aid = str(
+                _get(
+                    ctx,
+                    f"{root_key}.attached_collision_objects[{i}].object",
+                    obj,
+                    "id",
+                    required=True,
+                )
+            )
+            entries[aid] = (ctx, root_key, i, aco)
+    if len(entries) > 1:
+        raise ProblemError(
+            f"{rctx}: key 'start_state.attached_collision_objects': the scene model holds one "
+            f"attached object; got {sorted(entries)} (from the scene and the request)"
+        )
+    attached = None
+    if entries:
+        ctx, root_key, i, aco = next(iter(entries.values()))
+        attached = _attached(
+            ctx,
+            f"{root_key}.attached_collision_objects[{i}]",
+            aco,
+            frames_base,
+            X_WB,
+            link_poses,
+            cache,
+        )
+        if attached.id in seen:
+            raise _fail(
+                ctx,
+                f"{root_key}.attached_collision_objects[{i}].object.id",
+                "also a world object id",
+                attached.id,
+            )
+
+    goal = _goal(rctx, request, frames_base, X_WB, link_poses)
+    scene = Scene(
+        robot="franka",
+        start=start,
+        goal=goal,
+        obstacles=tuple(obstacles),
+        attached=attached,
+        safe_distance=safe_distance,
+        finger_opening=finger,
+        name=name if name is not None else f"{scene_path.parent.name}/{scene_path.stem}",
+        source=str(scene_path.resolve()),
+    )
+    if check_states:
+        check_scene_states(scene)
+    return scene
+
+
+def _attached(ctx, key, aco, frames, X_WB, link_poses, cache) -> AttachedObject:
+    link = _get(ctx, key, aco, "link_name", required=True)
+    if link not in FRANKA_LINKS:
+        raise _fail(
+            ctx, f"{key}.link_name", f"expected a Franka link, one of {list(FRANKA_LINKS)}", link
+        )
+    touch = _list(ctx, f"{key}.touch_links", aco.get("touch_links"))
+    for j, t in enumerate(touch):
+        if t not in FRANKA_LINKS:
+            raise _fail(ctx, f"{key}.touch_links[{j}]", "expected a Franka link", t)
+    obj = aco["object"]
+    okey = f"{key}.object"
+    parts = _object_shapes(ctx, okey, obj, cache)
+    if len(parts) != 1:
+        raise _fail(
+            ctx,
+            okey,
+            "an attached object must have exactly one primitive or mesh",
+            f"{len(parts)} shapes",
+        )
+    shape, X_FS = parts[0]
+    frame = (obj.get("header") or {}).get("frame_id", "")
+    if frame == link:
+        X_LS = X_FS
+    elif frame == "":
+        raise _fail(
+            ctx,
+            f"{okey}.header.frame_id",
+            f"set it to the link ({link!r}) or a world frame, so the pose is unambiguous",
+            frame,
+        )
+    else:
+        X_BF = _frame_in_base(ctx, f"{okey}.header.frame_id", frame, frames, X_WB, link_poses)
+        X_LS = np.linalg.inv(link_poses[link]) @ X_BF @ X_FS
+    return AttachedObject(
+        id=str(obj["id"]),
+        shape=shape,
+        link=link,
+        pose=X_LS,
+        touch_links=tuple(str(t) for t in touch),
+    )
+
+
+def _goal(ctx, request, frames, X_WB, link_poses):
+    goals = _list(ctx, "goal_constraints", request.get("goal_constraints"))
+    if not goals:
+        raise ProblemError(
+            f"{ctx}: key 'goal_constraints': missing or empty (one goal is required)"
+        )
+    if len(goals) > 1:
+        logger.info("%s: %d alternative goal_constraints; using the first", ctx, len(goals))
+    g = goals[0]
+    jc = _list(
+        ctx,
+        "goal_constraints[0].joint_constraints",
+        _get(ctx, "goal_constraints[0]", g, "joint_constraints"),
+    )
+    if jc:
+        target: dict[str, float] = {}
+        for i, c in enumerate(jc):
+            key = f"goal_constraints[0].joint_constraints[{i}]"
+            jn = _get(ctx, key, c, "joint_name", required=True)
+            pos = _get(ctx, key, c, "position", required=True)
+            if jn in FINGER_JOINTS:
+                continue
+            if jn not in ARM_JOINTS:
+                raise _fail(
+                    ctx,
+                    f"{key}.joint_name",
+                    f"expected a Panda joint, one of {list(ARM_JOINTS)}",
+                    jn,
+                )
+            if jn in target:
+                raise _fail(ctx, f"{key}.joint_name", "joint constrained twice", jn)
+            if not _is_number(pos) or not math.isfinite(float(pos)):
+                raise _fail(ctx, f"{key}.position", f"expected a finite number for {jn}", pos)
+            target[jn] = float(pos)
+        missing = [j for j in ARM_JOINTS if j not in target]
+        if missing:
+            raise ProblemError(
+                f"{ctx}: key 'goal_constraints[0].joint_constraints': missing joints {missing}"
+            )
+        return np.array([target[j] for j in ARM_JOINTS])
+    return _pose_goal(ctx, g, frames, X_WB, link_poses)
+
+
+def _pose_goal(ctx, g, frames, X_WB, link_poses) -> PoseGoal:
+    """Position constraint (region centre) plus orientation constraint on one link -> PoseGoal."""
+    pcs = _list(ctx, "goal_constraints[0].position_constraints", g.get("position_constraints"))
+    ocs = _list(
+        ctx, "goal_constraints[0].orientation_constraints", g.get("orientation_constraints")
+    )
+    if not pcs:
+        raise ProblemError(
+            f"{ctx}: key 'goal_constraints[0]': expected joint_constraints or a "
+            "position_constraint "
+            f"(plus an optional orientation_constraint); got keys {sorted(g)}"
+        )
+    pkey = "goal_constraints[0].position_constraints[0]"
+    pc = pcs[0]
+    link = _get(ctx, pkey, pc, "link_name", required=True)
+    if link not in FRANKA_LINKS:
+        raise _fail(ctx, f"{pkey}.link_name", "expected a Franka link", link)
+    offset = _numbers(
+        ctx,
+        f"{pkey}.target_point_offset",
+        _get(ctx, pkey, pc, "target_point_offset", [0, 0, 0]),
+        3,
+        "xyz",
+    )
+    region = _get(ctx, pkey, pc, "constraint_region", {})
+    cposes = _list(ctx, f"{pkey}.constraint_region.primitive_poses", region.get("primitive_poses"))
+    if not cposes:
+        raise ProblemError(
+            f"{ctx}: key '{pkey}.constraint_region.primitive_poses': missing (the target position)"
+        )
+    frame = (pc.get("header") or {}).get("frame_id", "")
+    X_BF = _frame_in_base(ctx, f"{pkey}.header.frame_id", frame, frames, X_WB, link_poses)
+    centre = (X_BF @ _msg_pose(ctx, f"{pkey}.constraint_region.primitive_poses[0]", cposes[0]))[
+        :3, 3
+    ]
+    R = np.eye(3)
+    orientation_weight = 0.0
+    if ocs:
+        okey = "goal_constraints[0].orientation_constraints[0]"
+        oc = ocs[0]
+        if _get(ctx, okey, oc, "link_name", required=True) != link:
+            raise _fail(
+                ctx,
+                f"{okey}.link_name",
+                f"must be the position constraint's link {link!r}",
+                oc["link_name"],
+            )
+        o = _get(ctx, okey, oc, "orientation", required=True)
+        if isinstance(o, Mapping):
+            o = _numbers(ctx, f"{okey}.orientation", o, 4, "xyzw").tolist()
+        oframe = (oc.get("header") or {}).get("frame_id", "")
+        X_BO = _frame_in_base(ctx, f"{okey}.header.frame_id", oframe, frames, X_WB, link_poses)
+        R = X_BO[:3, :3] @ quaternion_to_matrix(unit_quaternion(ctx, f"{okey}.orientation", o))
+        orientation_weight = PoseGoal.__dataclass_fields__["orientation_weight"].default
+    # The link point at target_point_offset must reach the region centre: p + R offset = centre.
+    return PoseGoal(
+        pose=make_pose(R, centre - R @ offset), frame=link, orientation_weight=orientation_weight
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# MotionBenchMaker folders
+
+
+_PAIR = re.compile(r"^scene(\d+)\.ya?ml$")
+
+
+def default_mbm_dir() -> Path | None:
+    """MotionBenchMaker ``panda`` folder: ``$CCDRAKE_MBM_DIR``, else ``../shared/benchmarks/
+    motionbenchmaker/panda`` beside the repository; None when neither exists."""
+    env = os.environ.get(ENV_MBM_DIR, "").strip()
+    if env:
+        return Path(env).expanduser()
+    repo = Path(__file__).resolve().parents[2]
+    candidate = repo.parent / "shared" / "benchmarks" / "motionbenchmaker" / "panda"
+    return candidate if candidate.is_dir() else None
+
+
+def _family_dirs(root: Path) -> list[Path]:
+    if any(_PAIR.match(p.name) for p in root.iterdir()):
+        return [root]
+    if (root / "panda").is_dir():
+        root = root / "panda"
+    return sorted(
+        p for p in root.iterdir() if p.is_dir() and any(_PAIR.match(c.name) for c in p.iterdir())
+    )
+
+
+def load_motionbenchmaker(
+    root: str | Path, family: str | None = None, **kwargs
+) -> list[tuple[str, Scene]]:
+    """All (name, Scene) of a MotionBenchMaker folder, sorted by family then problem number.
+
+    root : the ``panda`` folder (holding ``<family>_panda/`` folders), its parent, or one
+        family folder. family : e.g. ``"box"`` or ``"box_panda"`` to load one family only.
+    kwargs : passed to :func:`from_moveit` (``safe_distance``, ``check_states``, ...).
+    Names are ``<family folder>/<NNNN>``, e.g. ``"box_panda/0001"``.
+    """
+    root = Path(root).expanduser()
+    if not root.is_dir():
+        raise ProblemError(f"MotionBenchMaker folder not found: {root}")
+    dirs = _family_dirs(root)
+    if family is not None:
+        wanted = {family, f"{family}_panda"}
+        chosen = [d for d in dirs if d.name in wanted]
+        if not chosen:
+            raise ProblemError(
+                f"{root}: no MotionBenchMaker family {family!r}; families: {[d.name for d in dirs]}"
+            )
+        dirs = chosen
+    if not dirs:
+        raise ProblemError(
+            f"{root}: no sceneNNNN.yaml files found (expected <family>_panda/ folders)"
+        )
+    out = []
+    for d in dirs:
+        for scene_file in sorted(d.iterdir()):
+            m = _PAIR.match(scene_file.name)
+            if not m:
+                continue
+            request = next(
+                (
+                    d / f"request{m.group(1)}{s}"
+                    for s in (".yaml", ".yml")
+                    if (d / f"request{m.group(1)}{s}").is_file()
+                ),
+                None,
+            )
+            if request is None:
+                raise ProblemError(f"{scene_file}: no matching request{m.group(1)}.yaml beside it")
+            name = f"{d.name}/{m.group(1)}"
+            out.append((name, from_moveit(scene_file, request, name=name, **kwargs)))
+    return out

@@ -1,0 +1,689 @@
+"""Independent, dense validation of a path against the scene's ORIGINAL geometry.
+
+A path counts as a success only when this check passes (DESIGN.md, "Success means validated").
+It shares no distance code with the planner: every distance comes from Drake's SceneGraph
+(``ComputeSignedDistancePairwiseClosestPoints``) over the scene's own shapes, never from
+``ccdrake.geometry`` or ``ccdrake.collision``.
+
+What is checked
+---------------
+* Joint limits at every waypoint (linear interpolation keeps the segments inside the box).
+* Collision and self-collision at dense samples of the piecewise-linear joint path. Samples are
+  placed so that NO robot point moves more than ``step`` between consecutive checks: for each
+  body the displacement of every point between two samples is at most the displacement of one
+  of the 8 corners of the body's bounding box (the displacement ``|(R2 - R1) p + t2 - t1|`` is
+  convex in ``p``), and intervals are bisected until every corner moves at most
+  ``CHORD_SAFETY * step`` (the margin covers the arc being longer than its chord).
+* Robot geometry: link meshes as Drake ``Convex``, finger boxes, the attached object's shape.
+  Obstacles: Drake Box, Cylinder, Sphere; a convex mesh as ``Convex``; a NON-convex mesh (which
+  Drake would replace by its hull) as one thin inward prism per triangle, plus an inside test
+  (generalized winding number) of one probe point per robot geometry, so a robot part sitting in
+  a notch is free and a part wholly inside the solid is caught.
+* Self-collision with the robot model's own pair filter (`RobotModel.self_pairs`), applied to
+  SceneGraph with a ``CollisionFilterDeclaration``.
+
+Drake's Convex-Convex distance is only trustworthy near contact, so distances are queried with a
+small ``max_distance`` and clearances are reported capped at it.
+
+``certified`` is true when every sampled clearance exceeds ``step / 2``: since each point moves at
+most ``step`` between samples, it is then at most ``step / 2`` from where it was checked, so the
+continuous path is collision-free, not only its samples.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import math
+import time
+import weakref
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.geometry import Box as DrakeBox
+from pydrake.geometry import Convex as DrakeConvex
+from pydrake.geometry import Cylinder as DrakeCylinder
+from pydrake.geometry import ProximityProperties
+from pydrake.geometry import Sphere as DrakeSphere
+
+from ccdrake.errors import ProblemError, SettingsError
+from ccdrake.robots import RobotModel, build_robot
+from ccdrake.robots.attached import attached_group
+from ccdrake.robots.model import rigid
+from ccdrake.robots.shapes import SolidMesh, drake_shapes, winding_inside
+
+log = logging.getLogger(__name__)
+
+CHORD_SAFETY = 0.95  # corners may move this fraction of ``step`` between samples (arc > chord)
+_MAX_REFINE = 40
+COARSE_JOINT_STEP = 0.5  # rad (or m): joint motion per interval of the coarse sampling grid
+
+
+@dataclass(frozen=True)
+class ValidationSettings:
+    """Settings of `validate`.
+
+    step : max motion of any robot point between two checks, m (default 0.002).
+    max_distance : distance query range, m; clearances are capped here (default 0.05).
+    joint_tolerance : allowed excess over a joint limit, rad or m (default 1e-6).
+    contact_tolerance : a pair collides when its signed distance is below minus this, m
+        (default 0: any penetration counts; touching at exactly 0 does not).
+    max_checks : refuse paths needing more dense samples than this (default 2,000,000).
+    """
+
+    step: float = 0.002
+    max_distance: float = 0.05
+    joint_tolerance: float = 1e-6
+    contact_tolerance: float = 0.0
+    max_checks: int = 2_000_000
+
+    def __post_init__(self) -> None:
+        for name in ("step", "max_distance"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise SettingsError(
+                    f"ValidationSettings.{name} must be a finite number > 0 (m); got {v!r}"
+                )
+        for name in ("joint_tolerance", "contact_tolerance"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise SettingsError(
+                    f"ValidationSettings.{name} must be a finite number >= 0; got {v!r}"
+                )
+        if not (isinstance(self.max_checks, int) and self.max_checks >= 1):
+            raise SettingsError(
+                f"ValidationSettings.max_checks must be an int >= 1; got {self.max_checks!r}"
+            )
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+@dataclass(frozen=True)
+class Violation:
+    """The first thing wrong along a path.
+
+    kind : "collision" (robot or attached object vs an obstacle), "self_collision", "joint_limit".
+    path_fraction : where along the path, in [0, 1] (waypoint i of T is at i / (T - 1)).
+    waypoint : index of the waypoint starting the segment where it happens.
+    bodies : names involved (robot body or "attached:<id>", obstacle id; the joint for limits).
+    depth : penetration depth or limit excess (m or rad); NaN for a part found wholly inside a
+        non-convex mesh (the inside test gives no depth).
+    q : the configuration checked, (n,).
+    """
+
+    kind: str
+    path_fraction: float
+    waypoint: int
+    bodies: tuple[str, ...]
+    depth: float
+    q: np.ndarray = field(repr=False, compare=False)
+
+    def as_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["q"] = np.asarray(self.q).tolist()
+        d["bodies"] = list(self.bodies)
+        return d
+
+
+@dataclass(frozen=True)
+class Validation:
+    """Outcome of `validate`.
+
+    valid : no collision, self-collision or limit violation anywhere.
+    min_clearance : min signed distance robot-obstacle over all checks, m (capped at max_distance;
+        negative when penetrating).
+    min_self_clearance : the same between checked robot pairs.
+    n_checks : configurations checked (dense samples).
+    n_violations : checks with a collision plus waypoints beyond a limit.
+    first_violation : the earliest `Violation` along the path, or None.
+    certified : every sampled clearance exceeds step / 2 (continuous freedom, see module doc).
+    elapsed : wall time, s.
+    """
+
+    valid: bool
+    min_clearance: float
+    min_self_clearance: float
+    n_checks: int
+    n_violations: int
+    first_violation: Violation | None
+    certified: bool
+    elapsed: float
+    n_waypoints: int
+    step: float
+    max_distance: float
+
+    def summary(self) -> str:
+        head = "VALID" if self.valid else "INVALID"
+        lines = [
+            (
+                f"{head}: {self.n_waypoints} waypoints, {self.n_checks} checks "
+                f"(step {self.step * 1e3:.3g} mm), {self.elapsed:.3f} s"
+            ),
+            f"  min clearance {_fmt_clear(self.min_clearance, self.max_distance)}, "
+            f"min self clearance {_fmt_clear(self.min_self_clearance, self.max_distance)}"
+            + ("; certified between samples" if self.certified else ""),
+        ]
+        v = self.first_violation
+        if v is not None:
+            unit = "rad" if v.kind == "joint_limit" else "m"
+            lines.append(
+                f"  first violation: {v.kind} at {v.path_fraction:.4f} of the path "
+                f"(segment {v.waypoint}), {' / '.join(v.bodies)}, depth {v.depth:.4g} {unit}; "
+                f"{self.n_violations} violating check(s)"
+            )
+        return "\n".join(lines)
+
+    def as_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["first_violation"] = (
+            None if self.first_violation is None else self.first_violation.as_dict()
+        )
+        return d
+
+
+def _fmt_clear(c: float, cap: float) -> str:
+    return f">= {cap * 1e3:.3g} mm" if c >= cap else f"{c * 1e3:.3f} mm"
+
+
+@dataclass(frozen=True)
+class Contact:
+    """A touching or penetrating pair in one configuration: kind, bodies, signed distance (m)."""
+
+    kind: str
+    bodies: tuple[str, str]
+    distance: float
+
+    @property
+    def depth(self) -> float:
+        return max(0.0, -self.distance) if math.isfinite(self.distance) else math.nan
+
+
+@dataclass(frozen=True)
+class StateCheck:
+    """`check_state` outcome: valid, contacts (touching counts), clearance, limit excesses."""
+
+    valid: bool
+    contacts: tuple[Contact, ...]
+    min_clearance: float
+    min_self_clearance: float
+    limit_violations: tuple[tuple[str, float], ...]
+
+    def summary(self) -> str:
+        if self.valid and not self.contacts:
+            return f"free (clearance {_fmt_clear(self.min_clearance, math.inf)})"
+        parts = [
+            f"{c.kind} {c.bodies[0]} / {c.bodies[1]} depth {c.depth * 1e3:.3f} mm"
+            for c in self.contacts
+        ]
+        parts += [f"joint {j} beyond its limit by {e:.4g}" for j, e in self.limit_violations]
+        return "; ".join(parts)
+
+
+# ---------------------------------------------------------------------------- the checker
+@dataclass(eq=False)
+class _Solid:
+    solid: SolidMesh
+    body: int  # -1 for the world
+    X_FO: np.ndarray  # mesh frame in its body (or world) frame
+    owner: str  # obstacle id or attached group
+    lo: np.ndarray = field(init=False)
+    hi: np.ndarray = field(init=False)
+    tris: np.ndarray = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.lo = self.solid.vertices.min(axis=0)
+        self.hi = self.solid.vertices.max(axis=0)
+        self.tris = self.solid.triangles
+
+
+class Validator:
+    """A scene built once in a Drake diagram (robot, attached object, obstacles), checked often."""
+
+    def __init__(self, scene, robot: RobotModel | None = None) -> None:
+        self.scene = scene
+        self.robot = robot if robot is not None else build_robot(scene)
+        if self.robot.n_dof != scene.n_dof:
+            raise ProblemError(
+                f"robot has {self.robot.n_dof} positions but the scene's {scene.robot} "
+                f"needs {scene.n_dof}"
+            )
+        self._obstacle_geoms: dict[str, list] = {}
+        self._solids: list[_Solid] = []
+        self._obstacle_probes: list[tuple[str, np.ndarray]] = []
+        self.sd = self.robot.build_diagram(extra=self._register_obstacles)
+        sd = self.sd
+        inspector = sd.query_object().inspector()
+        self._label: dict = {}
+        self._is_robot: dict = {}
+        for group, ids in sd.group_geometries.items():
+            for gid in ids:
+                self._label[gid] = group
+                self._is_robot[gid] = True
+        for ob, ids in self._obstacle_geoms.items():
+            for gid in ids:
+                self._label[gid] = ob
+                self._is_robot[gid] = False
+        # Per body: bounding-box corners (body frame) of all its collision geometry; probes.
+        body_of_group = sd.group_body
+        B = len(self.robot.bodies)
+        pts: list[list[np.ndarray]] = [[] for _ in range(B)]
+        probes: list[tuple[str, int, np.ndarray]] = []
+        for group, ids in sd.group_geometries.items():
+            b = self.robot.body_index(body_of_group[group])
+            for gid in ids:
+                P, probe = _geometry_points(inspector, gid)
+                pts[b].append(P)
+                probes.append((group, b, probe))
+        corners = np.zeros((B, 8, 3))
+        for b in range(B):
+            if pts[b]:
+                allp = np.vstack(pts[b])
+                lo, hi = allp.min(axis=0), allp.max(axis=0)
+                corners[b] = np.array(
+                    [
+                        [x, y, z]
+                        for x in (lo[0], hi[0])
+                        for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])
+                    ]
+                )
+        self._corners = corners
+        self._probe_group = [p[0] for p in probes]
+        self._probe_body = np.array([p[1] for p in probes], dtype=np.int64)
+        self._probe_pt = np.array([p[2] for p in probes]).reshape(-1, 3)
+        self._checked = self.robot.checked_group_pairs
+        att = getattr(scene, "attached", None)
+        if att is not None:
+            shapes = drake_shapes(att.shape, attached_group(att), resolve=scene.resolve)
+            if shapes.solid is not None:
+                self._solids.append(
+                    _Solid(
+                        shapes.solid,
+                        self.robot.body_index(att.link),
+                        np.asarray(att.pose),
+                        attached_group(att),
+                    )
+                )
+        self._limit_names = list(self.robot.joint_names)
+
+    # ------------------------------------------------------------------ building
+    def _register_obstacles(self, plant, scene_graph) -> None:
+        world = plant.world_body()
+        for ob in self.scene.obstacles:
+            shapes = drake_shapes(ob.shape, ob.id, resolve=self.scene.resolve)
+            ids = []
+            for piece in shapes.pieces:
+                X = ob.pose @ piece.X_OG
+                ids.append(
+                    plant.RegisterCollisionGeometry(
+                        world,
+                        rigid(X),
+                        piece.shape,
+                        f"obstacle:{piece.name}",
+                        ProximityProperties(),
+                    )
+                )
+                if shapes.solid is None:
+                    self._obstacle_probes.append((ob.id, X[:3, :3] @ piece.probe + X[:3, 3]))
+            if shapes.visual is not None:
+                plant.RegisterVisualGeometry(
+                    world,
+                    rigid(ob.pose),
+                    shapes.visual,
+                    f"obstacle_visual:{ob.id}",
+                    np.array([0.6, 0.6, 0.6, 0.6]),
+                )
+            self._obstacle_geoms[ob.id] = ids
+            if shapes.solid is not None:
+                self._solids.append(_Solid(shapes.solid, -1, np.asarray(ob.pose), ob.id))
+
+    # ------------------------------------------------------------------ kinematics
+    def _poses(self, Q: np.ndarray) -> np.ndarray:
+        sd = self.sd
+        out = np.empty((Q.shape[0], len(sd.bodies), 4, 4))
+        plant, ctx = sd.plant, sd.plant_context
+        for t in range(Q.shape[0]):
+            plant.SetPositions(ctx, Q[t])
+            for b, body in enumerate(sd.bodies):
+                out[t, b] = plant.EvalBodyPoseInWorld(ctx, body).GetAsMatrix4()
+        return out
+
+    def _corner_world(self, poses: np.ndarray) -> np.ndarray:
+        # (S, B, 4, 4), (B, 8, 3) -> (S, B, 8, 3)
+        return (
+            np.einsum("sbij,bkj->sbki", poses[:, :, :3, :3], self._corners)
+            + poses[:, :, None, :3, 3]
+        )
+
+    def dense_samples(self, path: np.ndarray, step: float, max_checks: int = 2_000_000):
+        """Path parameters u in [0, T-1] (waypoint i at u = i) such that no robot point moves
+        more than ``CHORD_SAFETY * step`` between consecutive samples; also the configurations
+        (S, n) and body poses (S, B, 4, 4) there."""
+        T = path.shape[0]
+        if T == 1:
+            u = np.zeros(1)
+            return u, path.copy(), self._poses(path)
+        h = CHORD_SAFETY * step
+        # Coarse grid: at least 4 intervals per segment and no joint turning more than
+        # COARSE_JOINT_STEP in one (a full turn would have a zero chord).
+        m = np.maximum(
+            4, np.ceil(np.abs(np.diff(path, axis=0)).max(axis=1) / COARSE_JOINT_STEP)
+        ).astype(np.int64)
+        u = np.concatenate(
+            [i + np.arange(m[i]) / m[i] for i in range(T - 1)] + [np.array([T - 1.0])]
+        )
+        Q = _interp(path, u)
+        poses = self._poses(Q)
+        W = self._corner_world(poses)
+        # First pass: subdivide each coarse interval uniformly by its chord estimate.
+        d = np.linalg.norm(W[1:] - W[:-1], axis=3).max(axis=(1, 2))
+        n = np.maximum(1, np.ceil(d / h).astype(np.int64))
+        if int(n.sum()) + 1 > max_checks:
+            raise ProblemError(
+                f"path needs about {int(n.sum())} checks at step {step} m, more than "
+                f"max_checks={max_checks}"
+            )
+        extra = [
+            u[k] + (u[k + 1] - u[k]) * np.arange(1, n[k]) / n[k] for k in np.flatnonzero(n > 1)
+        ]
+        if extra:
+            new_u = np.concatenate(extra)
+            u, Q, poses, W = self._merge(path, u, Q, poses, W, new_u)
+        # Then bisect every interval still too long, until none is.
+        for _ in range(_MAX_REFINE):
+            d = np.linalg.norm(W[1:] - W[:-1], axis=3).max(axis=(1, 2))
+            bad = np.flatnonzero(d > h)
+            if bad.size == 0:
+                break
+            if u.size + bad.size > max_checks:
+                raise ProblemError(
+                    f"path needs more than max_checks={max_checks} checks at step {step} m"
+                )
+            u, Q, poses, W = self._merge(path, u, Q, poses, W, 0.5 * (u[bad] + u[bad + 1]))
+        else:  # pragma: no cover - bisection halves chords; 40 rounds cannot fail for a finite path
+            raise ProblemError("dense sampling did not converge")
+        return u, Q, poses
+
+    def _merge(self, path, u, Q, poses, W, new_u):
+        Qn = _interp(path, new_u)
+        Pn = self._poses(Qn)
+        Wn = self._corner_world(Pn)
+        uu = np.concatenate([u, new_u])
+        order = np.argsort(uu, kind="stable")
+        return (
+            uu[order],
+            np.concatenate([Q, Qn])[order],
+            np.concatenate([poses, Pn])[order],
+            np.concatenate([W, Wn])[order],
+        )
+
+    # ------------------------------------------------------------------ queries
+    def _pairs(self, q: np.ndarray, max_distance: float):
+        """Signed distance pairs at q: list of (is_self, label_a, label_b, distance)."""
+        sd = self.sd
+        sd.plant.SetPositions(sd.plant_context, q)
+        out = []
+        for p in sd.query_object().ComputeSignedDistancePairwiseClosestPoints(max_distance):
+            a, b = p.id_A, p.id_B
+            ra, rb = self._is_robot[a], self._is_robot[b]
+            la, lb = self._label[a], self._label[b]
+            if ra and rb:
+                out.append((True, la, lb, p.distance))
+            elif ra:
+                out.append((False, la, lb, p.distance))
+            else:
+                out.append((False, lb, la, p.distance))
+        return out
+
+    def _inside(self, poses: np.ndarray) -> list[tuple[int, str, str, str]]:
+        """(sample index, kind, inner part, solid owner) for probe points found inside
+        non-convex solids (obstacle meshes, or an attached mesh)."""
+        hits: list[tuple[int, str, str, str]] = []
+        if not self._solids:
+            return hits
+        S = poses.shape[0]
+        R = poses[:, self._probe_body, :3, :3]
+        t = poses[:, self._probe_body, :3, 3]
+        robot_w = np.einsum("spij,pj->spi", R, self._probe_pt) + t  # (S, P, 3)
+        for sol in self._solids:
+            if sol.body < 0:  # an obstacle: every robot part (and the attached object) is probed
+                X_WO = np.broadcast_to(sol.X_FO, (S, 4, 4))
+                cols = [j for j, g in enumerate(self._probe_group) if g != sol.owner]
+                pts = [robot_w[:, j] for j in cols]
+                labels = [("collision", self._probe_group[j]) for j in cols]
+            else:  # the attached object: robot parts it is checked against, and the obstacles
+                X_WO = poses[:, sol.body] @ sol.X_FO
+                cols = [
+                    j
+                    for j, g in enumerate(self._probe_group)
+                    if frozenset((g, sol.owner)) in self._checked
+                ]
+                pts = [robot_w[:, j] for j in cols] + [
+                    np.broadcast_to(pw, (S, 3)) for _, pw in self._obstacle_probes
+                ]
+                labels = [("self_collision", self._probe_group[j]) for j in cols]
+                labels += [("collision", ob) for ob, _ in self._obstacle_probes]
+            if not pts:
+                continue
+            Pw = np.stack(pts, axis=1)  # (S, k, 3)
+            Rt = np.swapaxes(X_WO[:, :3, :3], 1, 2)
+            Po = np.einsum("sij,skj->ski", Rt, Pw - X_WO[:, None, :3, 3])
+            si, ki = np.nonzero(np.all((Po >= sol.lo) & (Po <= sol.hi), axis=2))
+            if si.size:
+                inside = winding_inside(Po[si, ki], sol.tris)
+                for s_, k_ in zip(si[inside].tolist(), ki[inside].tolist()):
+                    hits.append((s_, labels[k_][0], labels[k_][1], sol.owner))
+        return hits
+
+    def check_state(self, q, settings: ValidationSettings | None = None) -> StateCheck:
+        """Contacts (touching or penetrating pairs), clearances and limit excesses at one q."""
+        st = settings or ValidationSettings()
+        q = self.robot._q(q)
+        contacts = []
+        clear, self_clear = st.max_distance, st.max_distance
+        for is_self, la, lb, dist in self._pairs(q, st.max_distance):
+            if is_self:
+                self_clear = min(self_clear, dist)
+            else:
+                clear = min(clear, dist)
+            if dist <= 0.0:
+                contacts.append(
+                    Contact("self_collision" if is_self else "collision", (la, lb), float(dist))
+                )
+        for _, kind, inner, owner in self._inside(self._poses(q[None, :])):
+            contacts.append(Contact(kind, (inner, owner), math.nan))
+        lim = _limit_excess(q[None, :], self.robot.lower, self.robot.upper)[0]
+        limits = tuple(
+            (self._limit_names[j], float(lim[j])) for j in np.flatnonzero(lim > st.joint_tolerance)
+        )
+        bad = any(
+            c.distance < -st.contact_tolerance or math.isnan(c.distance) for c in contacts
+        ) or bool(limits)
+        contacts.sort(key=lambda c: -c.depth if math.isfinite(c.depth) else -math.inf)
+        return StateCheck(not bad, tuple(contacts), float(clear), float(self_clear), limits)
+
+    def validate(self, path, settings: ValidationSettings | None = None) -> Validation:
+        st = settings or ValidationSettings()
+        t0 = time.perf_counter()
+        P = _as_path(path, self.robot.n_dof)
+        T = P.shape[0]
+        denom = max(T - 1, 1)
+        violations: list[Violation] = []
+        n_viol = 0
+        # Joint limits at the waypoints.
+        exc = _limit_excess(P, self.robot.lower, self.robot.upper)
+        over = exc > st.joint_tolerance
+        if over.any():
+            n_viol += int(over.any(axis=1).sum())
+            i = int(np.flatnonzero(over.any(axis=1))[0])
+            j = int(np.argmax(exc[i]))
+            violations.append(
+                Violation(
+                    "joint_limit",
+                    i / denom,
+                    i,
+                    (self._limit_names[j],),
+                    float(exc[i, j]),
+                    P[i].copy(),
+                )
+            )
+        u, Q, poses = self.dense_samples(P, st.step, st.max_checks)
+        clear, self_clear = st.max_distance, st.max_distance
+        first_bad: Violation | None = None
+        bad_checks: set[int] = set()
+        for k in range(Q.shape[0]):
+            worst = None
+            for is_self, la, lb, dist in self._pairs(Q[k], st.max_distance):
+                if is_self:
+                    self_clear = min(self_clear, dist)
+                else:
+                    clear = min(clear, dist)
+                if dist < -st.contact_tolerance and (worst is None or dist < worst[3]):
+                    worst = (is_self, la, lb, dist)
+            if worst is not None:
+                bad_checks.add(k)
+                if first_bad is None:
+                    first_bad = Violation(
+                        "self_collision" if worst[0] else "collision",
+                        float(u[k] / denom),
+                        int(min(np.floor(u[k]), denom - 1) if T > 1 else 0),
+                        (worst[1], worst[2]),
+                        float(-worst[3]),
+                        Q[k].copy(),
+                    )
+        inside = self._inside(poses)
+        if inside:
+            bad_checks.update(h[0] for h in inside)
+            s, kind, inner, owner = min(inside)
+            v = Violation(
+                kind,
+                float(u[s] / denom),
+                int(min(np.floor(u[s]), denom - 1) if T > 1 else 0),
+                (inner, owner),
+                math.nan,
+                Q[s].copy(),
+            )
+            if first_bad is None or v.path_fraction < first_bad.path_fraction:
+                first_bad = v
+        n_viol += len(bad_checks)
+        if first_bad is not None:
+            violations.append(first_bad)
+        first = min(violations, key=lambda v: v.path_fraction) if violations else None
+        certified = first is None and min(clear, self_clear) > st.step / 2
+        return Validation(
+            valid=first is None,
+            min_clearance=float(clear),
+            min_self_clearance=float(self_clear),
+            n_checks=int(Q.shape[0]),
+            n_violations=int(n_viol),
+            first_violation=first,
+            certified=bool(certified),
+            elapsed=time.perf_counter() - t0,
+            n_waypoints=T,
+            step=st.step,
+            max_distance=st.max_distance,
+        )
+
+
+def _geometry_points(inspector, gid) -> tuple[np.ndarray, np.ndarray]:
+    """Points in the body frame whose hull holds the geometry, and one interior point."""
+    shape = inspector.GetShape(gid)
+    X = inspector.GetPoseInFrame(gid).GetAsMatrix4()
+    if isinstance(shape, DrakeBox):
+        half = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+    elif isinstance(shape, DrakeSphere):
+        half = np.full(3, shape.radius())
+    elif isinstance(shape, DrakeCylinder):
+        half = np.array([shape.radius(), shape.radius(), shape.length() / 2])
+    elif isinstance(shape, DrakeConvex):
+        hull = shape.GetConvexHull()
+        local = np.array([hull.vertex(i) for i in range(hull.num_vertices())]) * np.asarray(
+            shape.scale3()
+        )
+        P = local @ X[:3, :3].T + X[:3, 3]
+        return P, P.mean(axis=0)
+    else:  # pragma: no cover - the robot and scene shapes are the four above
+        raise ProblemError(f"validator: unsupported robot geometry {type(shape).__name__}")
+    local = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half
+    return local @ X[:3, :3].T + X[:3, 3], X[:3, 3].copy()
+
+
+def _interp(path: np.ndarray, u: np.ndarray) -> np.ndarray:
+    T = path.shape[0]
+    i = np.minimum(np.floor(u).astype(np.int64), T - 2)
+    s = (u - i)[:, None]
+    return path[i] + s * (path[i + 1] - path[i])
+
+
+def _limit_excess(Q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    return np.maximum(np.maximum(lower - Q, Q - upper), 0.0)
+
+
+def _as_path(path, n: int) -> np.ndarray:
+    if hasattr(path, "path") and not isinstance(path, np.ndarray):
+        path = path.path
+    if path is None:
+        raise ProblemError("validate: the result has no path")
+    P = np.asarray(path, dtype=float)
+    if P.ndim == 1 and P.shape[0] == n:
+        P = P[None, :]
+    if P.ndim != 2 or P.shape[1] != n or P.shape[0] < 1:
+        raise ProblemError(
+            f"validate: path must be a (T, {n}) array with T >= 1; got shape {np.shape(path)}"
+        )
+    if not np.all(np.isfinite(P)):
+        raise ProblemError("validate: path has non-finite entries")
+    return P
+
+
+# ---------------------------------------------------------------------------- public functions
+_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def validator_for(scene, robot: RobotModel | None = None) -> Validator:
+    """The cached `Validator` of a scene (rebuilt when a different robot model is given)."""
+    v = _CACHE.get(scene)
+    if v is None or (robot is not None and v.robot is not robot):
+        v = Validator(scene, robot)
+        _CACHE[scene] = v
+    return v
+
+
+def validate(
+    scene,
+    path,
+    *,
+    step: float | None = None,
+    robot: RobotModel | None = None,
+    settings: ValidationSettings | None = None,
+) -> Validation:
+    """Dense check of a piecewise-linear joint path (T, n) against the scene's original geometry.
+
+    ``step`` (m) overrides ``settings.step``; ``robot`` reuses a built `RobotModel`. ``path`` may
+    also be any object with a ``path`` attribute (a planner Result).
+    """
+    st = settings or ValidationSettings()
+    if step is not None:
+        st = dataclasses.replace(st, step=step)
+    return validator_for(scene, robot).validate(path, st)
+
+
+def check_state(
+    scene, q, *, robot: RobotModel | None = None, settings: ValidationSettings | None = None
+) -> StateCheck:
+    """Which bodies touch or penetrate at configuration q, and how deep (for scene loaders)."""
+    return validator_for(scene, robot).check_state(q, settings)
+
+
+__all__ = [
+    "Contact",
+    "StateCheck",
+    "Validation",
+    "ValidationSettings",
+    "Validator",
+    "Violation",
+    "check_state",
+    "validate",
+    "validator_for",
+]
