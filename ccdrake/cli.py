@@ -111,6 +111,102 @@ def format_decomposition(mesh: str, objects, seq, seconds: float) -> str:
     return "\n".join(lines)
 
 
+# ---------------------------------------------------------------------------- plan
+EXIT_FAIL = 1
+
+
+def _add_plan(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scene", metavar="SCENE",
+                   help="scene YAML file, shipped example, or generator name (e.g. tool-extraction)")
+    p.add_argument("--seed", type=int, default=None, help="generator seed (default: the generator's)")
+    p.add_argument("--out", metavar="RESULT", default="result.json",
+                   help="result JSON to write, scene embedded (default result.json)")
+    p.add_argument("--html", metavar="HTML", help="also write a static HTML playback of the path")
+    p.add_argument("--no-interpolation", action="store_true",
+                   help="all objects from the start (the paper's ablation)")
+    p.add_argument("--waypoints", type=int, default=None, help="number of waypoints T (default 32)")
+    p.add_argument("--time-limit", type=float, default=None, help="planner budget in s (default 120)")
+    p.add_argument("--quiet", action="store_true", help="no per-stage progress lines")
+
+
+def _progress_printer(enabled: bool):
+    if not enabled:
+        return None
+
+    def show(info: dict) -> None:
+        where = info["kind"] if info["leaf_set"] is None else f"leaf set {info['leaf_set'] + 1}"
+        print(f"  [{info['elapsed']:6.2f} s] {where:<14} alpha {info['alpha']:.3f}  "
+              f"{info['status']:<16} {info['iterations']:3d} it  violation {info['violation']:.1e}",
+              file=sys.stderr, flush=True)
+
+    return show
+
+
+@_register("plan", "plan a path (Algorithm 2) and validate it; exit 0 only when valid", _add_plan)
+def _run_plan(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from ccdrake.planner import PlanSettings, plan
+    from ccdrake.scenes import load
+
+    scene = load(args.scene, seed=args.seed)
+    kw = {"interpolation": not args.no_interpolation}
+    if args.waypoints is not None:
+        kw["waypoints"] = args.waypoints
+    if args.time_limit is not None:
+        kw["time_limit"] = args.time_limit
+    settings = dataclasses.replace(PlanSettings(), **kw)
+    result = plan(scene, settings, progress=_progress_printer(not args.quiet))
+    out = result.save(args.out)
+    print(f"{scene.name or args.scene}: {result.summary()} -> {out}")
+    if args.html:
+        from ccdrake.viz import view_result
+
+        view_result(result, html=args.html, wait=False)
+        print(f"playback: {args.html}")
+    return EXIT_OK if result.success else EXIT_FAIL
+
+
+# ---------------------------------------------------------------------------- validate
+def _add_validate(p: argparse.ArgumentParser) -> None:
+    p.add_argument("result", metavar="RESULT", help="result JSON written by `ccdrake plan`")
+    p.add_argument("--step", type=float, default=0.002,
+                   help="max motion of any robot point between checks, m (default 0.002)")
+
+
+@_register("validate", "independent dense check of a saved path; exit 0 when valid", _add_validate)
+def _run_validate(args: argparse.Namespace) -> int:
+    from ccdrake.result import Result
+    from ccdrake.validate import validate
+
+    result = Result.load(args.result)
+    if result.path is None:
+        print(f"{args.result}: no path ({result.status.value}: {result.message})")
+        return EXIT_FAIL
+    val = validate(result.scene_object(), result.path, step=args.step)
+    print(f"{args.result}: {val.summary()}")
+    return EXIT_OK if val.valid else EXIT_FAIL
+
+
+# ---------------------------------------------------------------------------- view
+def _add_view(p: argparse.ArgumentParser) -> None:
+    p.add_argument("result", metavar="RESULT", help="result JSON written by `ccdrake plan`")
+    p.add_argument("--html", metavar="HTML", help="write a static HTML file instead of serving")
+    p.add_argument("--no-interpolation", action="store_true",
+                   help="play only the final path, not the continuation")
+
+
+@_register("view", "play a saved path in Drake's meshcat (or write static HTML)", _add_view)
+def _run_view(args: argparse.Namespace) -> int:
+    from ccdrake.viz import view_result
+
+    view_result(args.result, html=args.html, wait=args.html is None,
+                show_interpolation=not args.no_interpolation)
+    if args.html:
+        print(f"playback: {args.html}")
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------------------- plumbing
 class _StderrHandler(logging.StreamHandler):
     """Writes to whatever ``sys.stderr`` is at emit time (pytest swaps it per test)."""

@@ -443,8 +443,8 @@ class Validator:
         if not self._solids:
             return hits
         S = poses.shape[0]
-        R = poses[:, self._probe_body, :3, :3]
-        t = poses[:, self._probe_body, :3, 3]
+        X = poses[:, self._probe_body]  # (S, P, 4, 4)
+        R, t = X[:, :, :3, :3], X[:, :, :3, 3]
         robot_w = np.einsum("spij,pj->spi", R, self._probe_pt) + t  # (S, P, 3)
         for sol in self._solids:
             if sol.body < 0:  # an obstacle: every robot part (and the attached object) is probed

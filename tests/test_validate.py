@@ -267,3 +267,33 @@ def test_validator_reuse_and_result_objects():
     assert v.n_checks >= 0.5 / 0.002
     one = val.validate(np.array([[0.0, 0.0, 0.0]]))
     assert one.valid and one.n_checks == 1
+
+
+def test_whole_arm_inside_a_nonconvex_solid_is_caught(tmp_path):
+    # The U scaled by 10: its bottom bar (1 m thick) swallows the whole arm, touching no triangle.
+    u = Obstacle("slab", MeshShape(_u_mesh(tmp_path / "u.obj"), scale=10.0), _pose((0, -0.5, 0.5)))
+    scene = _franka([u])
+    s = check_state(scene, READY)
+    assert not s.valid
+    inner = {c.bodies[0] for c in s.contacts}
+    assert {"panda_link0", "panda_hand", "panda_leftfinger"} <= inner
+    assert all(c.bodies[1] == "slab" and math.isnan(c.depth) for c in s.contacts)
+    q1 = READY.copy()
+    q1[0] = 0.1
+    v = validate(scene, np.stack([READY, q1]))
+    assert not v.valid and v.first_violation.path_fraction == 0.0
+    assert v.n_violations == v.n_checks
+
+
+def test_winding_number_inside_test(tmp_path):
+    import trimesh
+
+    from ccdrake.robots.shapes import winding_inside
+
+    mesh = trimesh.load(_u_mesh(tmp_path / "u.obj"))
+    pts = np.array(
+        [[0.0, 0.05, 0.0], [0.0, 0.25, 0.0], [-0.2, 0.3, 0.05], [0.0, 0.5, 0.0], [0, 0.05, 0.2]]
+    )
+    np.testing.assert_array_equal(
+        winding_inside(pts, mesh.triangles), [True, False, True, False, False]
+    )

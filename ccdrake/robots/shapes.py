@@ -6,6 +6,10 @@ mesh becomes a "triangle soup": one thin Drake ``Convex`` prism per triangle, ex
 `PRISM_THICKNESS` (inside the solid, so it adds no volume outside), plus the closed surface kept
 as `SolidMesh` for an inside test (a robot part wholly inside the mesh touches no triangle).
 
+Cost: Drake's SceneGraph registration time grows about quadratically with the number of
+geometries (measured: 1000 prisms about 1-2 s, 4000 about 27 s on the project machine), so a
+non-convex mesh should have at most a few thousand triangles; it is paid once per scene.
+
 No planner geometry (``ccdrake.geometry``) is used here: the validator must stay independent.
 """
 
@@ -28,6 +32,7 @@ from ccdrake.scenes.model import Box, Cylinder, MeshShape, Sphere
 log = logging.getLogger(__name__)
 
 PRISM_THICKNESS = 1e-4  # m: inward extrusion of each triangle of a non-convex mesh
+SOUP_WARN = 2000  # triangles of a non-convex mesh above which building warns of its cost
 _CONVEX_RTOL = 1e-6  # relative volume gap below which a closed mesh counts as convex
 
 
@@ -141,8 +146,19 @@ def drake_shapes(shape, name: str, resolve=lambda p: Path(p)) -> DrakeShapes:
             s = DrakeConvex(np.ascontiguousarray(verts.T), name)
             probe = verts.mean(axis=0)
             return DrakeShapes([DrakePiece(name, s, eye, verts, probe)], None, visual or s)
-        tris = verts[np.asarray(mesh.faces)]
+        faces = np.asarray(mesh.faces)
+        tris = verts[faces]
         normals = np.asarray(mesh.face_normals, dtype=float)
+        area2 = np.linalg.norm(np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0]), axis=1)
+        keep = area2 > 1e-12 * max(float(np.ptp(verts, axis=0).max()), 1e-12) ** 2
+        tris, normals = tris[keep], normals[keep]
+        if tris.shape[0] > SOUP_WARN:
+            log.warning(
+                "non-convex mesh %s has %d triangles: SceneGraph registration grows about "
+                "quadratically (about 2 s for 1000, 30 s for 4000 here); simplify the mesh",
+                name,
+                tris.shape[0],
+            )
         pieces = []
         for k in range(tris.shape[0]):
             prism = np.vstack([tris[k], tris[k] - PRISM_THICKNESS * normals[k]])

@@ -1,0 +1,352 @@
+"""Algorithm 2 of the paper (narrow passage planning by collision constraint interpolation).
+
+    decompose the scene into convex objects V_tot                      (ccdrake.geometry.decompose)
+    V^l, V_init <- Algorithm 1                                         (ccdrake.sequence)
+    X <- initial path ignoring collisions; V_1 = V_init
+    refine X against V_init
+    for k = 1..K:  for alpha = dalpha, 2 dalpha, .., 1:  refine X by SQP on eq. (8)
+                   V_{k+1} = V_k ∪ V^l_k
+    final solve with every object fixed; validate
+
+Public: `plan(scene, settings=None) -> Result`. With ``interpolation=False`` every object is
+present from the start (the paper's ablation, Table I). The alpha step is the paper's fixed step
+``alpha_step``, or adaptive (doubling after a subproblem that succeeds, halving and retrying from
+the previous path after one that fails) when ``adaptive_alpha``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from ccdrake.collision import CollisionModel, CollisionSettings
+from ccdrake.errors import SettingsError
+from ccdrake.geometry.decompose import DecompositionSettings, decompose_scene
+from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping
+from ccdrake.program import PathProblem
+from ccdrake.result import PlanStatus, Result, StageRecord
+from ccdrake.scenes.model import Scene
+from ccdrake.sequence import leaf_sequence
+from ccdrake.solvers.sqp import SqpSolver, SQPSettings, SqpStatus
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class PlanSettings:
+    """Every number of the planner, with its unit and default.
+
+    waypoints : T, number of waypoints including start and goal [32].
+    safe_distance : d_hat in m; None takes the scene's [None].
+    interpolation : collision constraint interpolation; False is the paper's ablation [True].
+    alpha_step : the paper's fixed increment of alpha [0.25].
+    adaptive_alpha : grow the step after successes, shrink and retry after failures [True].
+    min_alpha_step : smallest step before a leaf set is declared failed [1/64].
+    shaping : "exponential" (eq. 6) or "linear" [exponential].
+    eta : exponential shaping factor, 1/m [20].
+    max_leaf_set_size : cap on objects per leaf set (paper's remark on Lines 7-11) [None].
+    graph_tolerance : touching tolerance of the intersection graph, m (1e-4 suits CoACD pieces,
+        which can miss each other by micrometres) [1e-6].
+    midpoints : impose the constraint also halfway between waypoints [True].
+    end_ramp : waypoints over which d_hat ramps up from an end's own clearance [3].
+    path_length_weight : weight of the Cartesian path-length term, 1/m^2 [0].
+    path_length_frame : frame of that term [panda_hand_tcp].
+    skip_feasible : skip the SQP of a subproblem whose constraints already hold at the path [True].
+    feasibility_tol : violation (m) under which a path counts as feasible for skipping [1e-5].
+    max_refinements : times the path is densified (T -> 2T - 1) and re-solved when the validator
+        rejects it [1].
+    time_limit : wall-clock budget, s [120].
+    decomposition, collision, sqp : nested settings.
+    seed : recorded with the result (the planner itself is deterministic) [0].
+    """
+
+    waypoints: int = 32
+    safe_distance: float | None = None
+    interpolation: bool = True
+    alpha_step: float = 0.25
+    adaptive_alpha: bool = True
+    min_alpha_step: float = 1.0 / 64
+    shaping: str = "exponential"
+    eta: float = 20.0
+    max_leaf_set_size: int | None = None
+    graph_tolerance: float = 1e-6
+    midpoints: bool = True
+    end_ramp: int = 3
+    path_length_weight: float = 0.0
+    path_length_frame: str = "panda_hand_tcp"
+    skip_feasible: bool = True
+    feasibility_tol: float = 1e-5
+    max_refinements: int = 1
+    time_limit: float = 120.0
+    decomposition: DecompositionSettings = field(default_factory=DecompositionSettings)
+    collision: CollisionSettings = field(default_factory=CollisionSettings)
+    sqp: SQPSettings = field(default_factory=lambda: SQPSettings(max_iter=30, constraint_tol=1e-5))
+    seed: int = 0
+    verbose: bool = False
+
+    def __post_init__(self) -> None:
+        def need(cond, key, value, what):
+            if not cond:
+                raise SettingsError(f"PlanSettings.{key} must be {what}; got {value!r}")
+
+        need(int(self.waypoints) >= 3, "waypoints", self.waypoints, ">= 3")
+        need(self.safe_distance is None or self.safe_distance >= 0, "safe_distance", self.safe_distance, ">= 0 m")
+        need(0 < self.alpha_step <= 1, "alpha_step", self.alpha_step, "in (0, 1]")
+        need(0 < self.min_alpha_step <= self.alpha_step, "min_alpha_step", self.min_alpha_step, "in (0, alpha_step]")
+        need(self.shaping in ("exponential", "linear"), "shaping", self.shaping, "'exponential' or 'linear'")
+        need(self.eta > 0, "eta", self.eta, "> 0 (1/m)")
+        need(self.max_leaf_set_size is None or self.max_leaf_set_size >= 1, "max_leaf_set_size",
+             self.max_leaf_set_size, "None or >= 1")
+        need(self.graph_tolerance >= 0, "graph_tolerance", self.graph_tolerance, ">= 0 m")
+        need(self.end_ramp >= 1, "end_ramp", self.end_ramp, ">= 1")
+        need(self.path_length_weight >= 0, "path_length_weight", self.path_length_weight, ">= 0")
+        need(self.max_refinements >= 0, "max_refinements", self.max_refinements, ">= 0")
+        need(self.time_limit > 0, "time_limit", self.time_limit, "> 0 s")
+
+    def as_dict(self) -> dict[str, Any]:
+        d = {}
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            d[f.name] = v.as_dict() if hasattr(v, "as_dict") else v
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict, base: PlanSettings | None = None, source: str = "settings") -> PlanSettings:
+        """Settings from a (nested) dict, on top of ``base``; unknown keys raise SettingsError."""
+        base = base or cls()
+        names = {f.name: f for f in dataclasses.fields(cls)}
+        kw = {}
+        for k, v in (d or {}).items():
+            if k not in names:
+                raise SettingsError(f"{source}: unknown planner setting {k!r}; known: {sorted(names)}")
+            cur = getattr(base, k)
+            if dataclasses.is_dataclass(cur) and isinstance(v, dict):
+                known = {f.name for f in dataclasses.fields(cur)}
+                bad = sorted(set(v) - known)
+                if bad:
+                    raise SettingsError(f"{source}: unknown key(s) {bad} in {k!r}; known: {sorted(known)}")
+                v = dataclasses.replace(cur, **v)
+            kw[k] = v
+        return dataclasses.replace(base, **kw)
+
+    def make_shaping(self):
+        return ExponentialShaping(self.eta) if self.shaping == "exponential" else LinearShaping()
+
+
+class _Clock:
+    def __init__(self) -> None:
+        self.t: dict[str, float] = {}
+
+    def add(self, key: str, dt: float) -> None:
+        self.t[key] = self.t.get(key, 0.0) + dt
+
+
+def plan(scene: Scene | str, settings: PlanSettings | None = None, *,
+         progress: Callable[[dict], None] | None = None) -> Result:
+    """Plan a path for ``scene`` (a Scene, a YAML path or a generator name) by Algorithm 2.
+
+    Returns a `Result`; its ``success`` is True only when `ccdrake.validate` accepts the path.
+    ``progress`` receives a dict after every stage (for progress displays).
+    """
+    t_start = time.perf_counter()
+    if isinstance(scene, str):
+        from ccdrake.scenes import load
+
+        scene = load(scene)
+    settings = settings or PlanSettings()
+    if scene.planner:
+        settings = PlanSettings.from_dict(scene.planner, base=settings, source=f"{scene.source or scene.name}: planner")
+    return _Planner(scene, settings, progress, t_start).run()
+
+
+class _Planner:
+    def __init__(self, scene, settings, progress, t_start) -> None:
+        self.scene, self.s, self.progress, self.t0 = scene, settings, progress, t_start
+        self.clock = _Clock()
+        self.stages: list[StageRecord] = []
+        self.d_hat = scene.safe_distance if settings.safe_distance is None else settings.safe_distance
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.t0
+
+    def _result(self, status, path=None, message="", **kw) -> Result:
+        from ccdrake.scenes import scene_to_dict
+
+        self.clock.t["total"] = self.elapsed()
+        return Result(
+            status=status, path=path, stages=self.stages, timings=dict(self.clock.t),
+            settings=self.s.as_dict(), scene=scene_to_dict(self.scene), message=message,
+            method="ccdrake" if self.s.interpolation else "no-interpolation", **kw,
+        )
+
+    def run(self) -> Result:
+        from ccdrake.robots import build_robot
+        from ccdrake.validate import check_state, validate
+
+        s, scene = self.s, self.scene
+        t = time.perf_counter()
+        robot = build_robot(scene, decomposition=s.decomposition)
+        self.clock.add("robot", time.perf_counter() - t)
+        # End states: validated with the independent checker first.
+        t = time.perf_counter()
+        st = check_state(scene, scene.start, robot=robot)
+        if not st.valid:
+            return self._result(PlanStatus.INVALID_START, message=st.summary())
+        if not hasattr(scene.goal, "frame"):
+            sg = check_state(scene, scene.goal, robot=robot)
+            if not sg.valid:
+                return self._result(PlanStatus.INVALID_GOAL, message=sg.summary())
+        self.clock.add("state_checks", time.perf_counter() - t)
+        t = time.perf_counter()
+        objects = decompose_scene(scene, s.decomposition)
+        self.clock.add("decomposition", time.perf_counter() - t)
+        t = time.perf_counter()
+        if s.interpolation:
+            seq = leaf_sequence(objects, max_leaf_set_size=s.max_leaf_set_size, tol=s.graph_tolerance)
+        else:
+            seq = None
+        self.clock.add("sequencing", time.perf_counter() - t)
+        t = time.perf_counter()
+        col = CollisionModel(robot, objects, s.collision, s.make_shaping())
+        col.set_environment(range(len(objects)))
+        c_start = float(np.min(col.clearance(scene.start[None], 0.0)))
+        c_goal = np.inf
+        if not hasattr(scene.goal, "frame"):
+            c_goal = float(np.min(col.clearance(np.asarray(scene.goal)[None], 0.0)))
+        T = int(s.waypoints)
+        problem = self._problem(robot, col, T, c_start, c_goal)
+        self.clock.add("setup", time.perf_counter() - t)
+        self.robot, self.col, self.objects = robot, col, objects
+        sqp = SqpSolver(s.sqp)
+        self.sqp = sqp
+        self.n_iter = 0
+        self.collision_time = 0.0
+        self.qp_time = 0.0
+        # Initial path ignoring collisions (Algorithm 2, line 3).
+        X = problem.straight_line() if problem.pose_goal is None else np.tile(scene.start, (T, 1))
+        if problem.pose_goal is not None:
+            X = self._stage(problem, X, "initial_path", None, 1.0, [], [], force=True)[0]
+        n_all = len(objects)
+        failed = []
+        timed_out = False
+        if seq is not None:
+            env = list(seq.initial)
+            X, ok = self._stage(problem, X, "initial", None, 1.0, env, [])
+            if not ok:
+                failed.append("initial")
+            for k, leaf_set in enumerate(seq.leaf_sets):
+                if self.elapsed() > s.time_limit:
+                    timed_out = True
+                    break
+                interp = [(seq.parent[j], j) for j in leaf_set]
+                X, ok = self._leaf_set(problem, X, k, env, interp)
+                if not ok:
+                    failed.append(f"leaf set {k}")
+                env = env + list(leaf_set)
+        X, ok = self._stage(problem, X, "final", None, 1.0, list(range(n_all)), [], force=True)
+        final_ok = ok
+        # Validation, with densification if the validator finds a gap between waypoints.
+        t = time.perf_counter()
+        val = validate(scene, X, robot=robot)
+        self.clock.add("validation", time.perf_counter() - t)
+        refinements = 0
+        while not val.valid and refinements < s.max_refinements and self.elapsed() < s.time_limit:
+            refinements += 1
+            Xd = np.empty((2 * X.shape[0] - 1, X.shape[1]))
+            Xd[0::2], Xd[1::2] = X, 0.5 * (X[:-1] + X[1:])
+            t = time.perf_counter()
+            problem = self._problem(robot, col, Xd.shape[0], c_start, c_goal)
+            self.clock.add("setup", time.perf_counter() - t)
+            X, final_ok = self._stage(problem, Xd, "refine", None, 1.0, list(range(n_all)), [], force=True)
+            t = time.perf_counter()
+            val = validate(scene, X, robot=robot)
+            self.clock.add("validation", time.perf_counter() - t)
+        self.clock.add("collision", self.collision_time)
+        self.clock.add("qp", self.qp_time)
+        if val.valid:
+            status, msg = PlanStatus.SOLVED, ""
+        elif timed_out or self.elapsed() > s.time_limit:
+            status, msg = PlanStatus.TIME_LIMIT, val.summary()
+        elif final_ok:
+            status, msg = PlanStatus.APPROXIMATE, val.summary()
+        else:
+            status, msg = PlanStatus.INFEASIBLE, val.summary()
+        if failed and status != PlanStatus.SOLVED:
+            msg = f"failed stages: {', '.join(failed)}; " + msg
+        return self._result(
+            status, X, msg, validation=val.as_dict(), cost=float(np.sum(np.diff(X, axis=0) ** 2)),
+            min_clearance=float(val.min_clearance), iterations=self.n_iter,
+            sequence=None if seq is None else seq.as_dict(), n_objects=n_all,
+            n_initial=n_all if seq is None else len(seq.initial),
+            end_handling=problem.end_handling.as_dict(),
+        )
+
+    def _problem(self, robot, col, T, c_start, c_goal) -> PathProblem:
+        s = self.s
+        return PathProblem(
+            self.scene, robot, col, T, self.d_hat, midpoints=s.midpoints, end_ramp=s.end_ramp,
+            path_length_weight=s.path_length_weight, path_length_frame=s.path_length_frame,
+            start_clearance=c_start, goal_clearance=c_goal,
+        )
+
+    def _leaf_set(self, problem, X, k, env, interp):
+        """Glue leaf set k: alpha from 0 to 1 (Algorithm 2, lines 5-9)."""
+        s = self.s
+        alpha, step = 0.0, s.alpha_step
+        ok_all = True
+        while alpha < 1.0:
+            if self.elapsed() > s.time_limit:
+                return X, False
+            a_next = min(alpha + step, 1.0)
+            X_new, ok = self._stage(problem, X, "interpolate", k, a_next, env, interp)
+            if ok:
+                X, alpha = X_new, a_next
+                if s.adaptive_alpha:
+                    step = min(2.0 * step, 1.0)
+            elif s.adaptive_alpha and step / 2 >= s.min_alpha_step:
+                step /= 2  # retry from the previous path with a smaller step
+            else:
+                X, alpha, ok_all = X_new, a_next, False  # keep going; the final stage decides
+        return X, ok_all
+
+    def _stage(self, problem, X, kind, k, alpha, fixed, interp, force=False):
+        """One subproblem: set the environment in place, refine the path by SQP."""
+        t = time.perf_counter()
+        col = problem.collision
+        col.set_environment(fixed, interp, alpha)
+        nlp = problem.nlp()
+        x = nlp.reduce(X)
+        skipped = False
+        if self.s.skip_feasible and not force:
+            tq = time.perf_counter()
+            c, _, lo, _ = nlp.constraints(x)
+            self.collision_time += time.perf_counter() - tq
+            viol = float(np.max(lo - c, initial=0.0))
+            if viol <= self.s.feasibility_tol:
+                skipped = True
+                ok, it, status, cost = True, 0, "skipped", float("nan")
+        if not skipped:
+            res = self.sqp.solve_model(nlp, x)
+            x = res.x
+            viol = float(res.violation)
+            it, status, cost = res.iterations, res.status.value if hasattr(res.status, "value") else str(res.status), res.cost
+            ok = res.status == SqpStatus.CONVERGED or viol <= self.s.sqp.constraint_tol
+            self.n_iter += res.iterations
+            self.collision_time += res.timings.get("constraints", 0.0)
+            self.qp_time += res.timings.get("qp", 0.0)
+        X = nlp.full(x)
+        rec = StageRecord(kind, k, float(alpha), len(fixed), [list(p) for p in interp], status, int(it),
+                          time.perf_counter() - t, viol, float(cost), skipped, X.tolist())
+        self.stages.append(rec)
+        self.clock.add(f"stage_{kind}", rec.time)
+        log.info("stage %s k=%s alpha=%.3f: %s in %d it, %.3f s, violation %.2e",
+                 kind, k, alpha, status, it, rec.time, viol)
+        if self.progress is not None:
+            self.progress({"kind": kind, "leaf_set": k, "alpha": alpha, "status": status, "time": rec.time,
+                           "iterations": it, "violation": viol, "elapsed": self.elapsed(), "skipped": skipped})
+        return X, ok

@@ -1,0 +1,1053 @@
+r"""Trust-region SQP with an l1 exact penalty (TrajOpt style) over an `NlpModel` or a Drake program.
+
+Used by the planner to solve each subproblem (eq. 8 of the paper) of the continuation
+(Algorithm 2): the paper solves the subproblem "by SQP, linearizing the problem", each QP by
+an ADMM. The scheme here is the one of TrajOpt (Schulman et al., "Motion planning with
+sequential convex optimization and convex collision checking", IJRR 2014, Alg. 1).
+
+Subproblem at an iterate x (one "trial")
+----------------------------------------
+With the cost model ``f + g'dx + 1/2 dx'H dx`` (H PSD) and the constraints linearised as
+``lo <= c + J dx <= hi``, solve the convex QP in ``(dx, s)``::
+
+    minimize    1/2 dx'H dx + g'dx + mu * sum(s)
+    subject to  lo - c <= J dx + s_lo - s_hi <= hi - c        (one row per constraint)
+                max(lower - x, -r) <= dx <= min(upper - x, r)  (trust region and bounds)
+                s >= 0
+
+with an elastic slack ``s_lo`` on each row whose lower side is finite and ``s_hi`` on each row
+whose upper side is finite, so the QP is feasible for any linearisation. At its solution
+``mu * sum(s)`` is the l1 violation of the linearised constraints, so the QP minimises the
+model of the exact-penalty merit ::
+
+    phi(x) = f(x) + mu * sum_i [max(lo_i - c_i(x), 0) + max(c_i(x) - hi_i, 0)].
+
+Step acceptance: ``ratio = (phi(x) - phi(x + dx)) / (phi(x) - model(dx))``. Accept when
+``ratio >= accept_ratio`` (then grow r if ``ratio >= grow_ratio`` and the step reached the
+trust region), else shrink r and re-solve at the same x (no model evaluation). Variable
+bounds are hard: x0 is clipped into them and every step stays inside.
+
+The inner loop (fixed mu) ends when the model predicts no relative progress, when an accepted
+step is small or changes the merit little (while inside the trust region), or when r falls
+below ``min_trust_radius``. Then: feasible -> CONVERGED (TRUST_REGION_COLLAPSED if it ended by
+collapse); else mu grows by ``penalty_growth`` (the linearised constraints could not be met at
+this mu) up to ``max_penalty``, beyond which the status is INFEASIBLE.
+
+QP backends and the banded structure
+------------------------------------
+``qp_solver="admm"`` uses :class:`ccdrake.solvers.admm.AdmmWorkspace`: re-solves at the same x
+only update the bound vectors (no refactorisation) and continue from the previous iterate;
+a new linearisation starts from ``dx = 0``, slacks at the current violation and zero duals,
+with the step size rho carried over from the previous QP. The QP variables are ordered so
+that each slack sits right after the last variable its row touches ("interleaved"): for the
+path problem (waypoint-major variables, each collision row on one waypoint, smoothness
+coupling neighbours) ``K = P + sigma I + A'RA`` stays banded and the ADMM uses its banded
+Cholesky. ``"osqp"`` and ``"clarabel"`` build a small MathematicalProgram from the same
+matrices and call Drake's solver (for cross-checks).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import logging
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Protocol, runtime_checkable
+
+import numpy as np
+import scipy.sparse as sp
+from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoDiff
+from pydrake.solvers import (
+    BoundingBoxConstraint,
+    ClarabelSolver,
+    LinearConstraint,
+    LinearCost,
+    MathematicalProgram,
+    MathematicalProgramResult,
+    OsqpSolver,
+    QuadraticCost,
+    SolutionResult,
+    SolverId,
+    SolverInterface,
+    SolverOptions,
+)
+
+from ccdrake.errors import ProblemError, SettingsError, SolverNotFound
+from ccdrake.solvers.admm import (
+    ADMMSettings,
+    AdmmWorkspace,
+    _carrier_result,
+    _NotPositiveDefinite,
+)
+from ccdrake.solvers.qp import QPProblem, QPStatus
+
+__all__ = [
+    "NlpModel",
+    "ProgramNlp",
+    "QP_SOLVERS",
+    "SQPSettings",
+    "SqpResult",
+    "SqpSolver",
+    "SqpStatus",
+    "solve_program",
+]
+
+logger = logging.getLogger(__name__)
+
+QP_SOLVERS = ("admm", "osqp", "clarabel")
+"""Names accepted by `SQPSettings.qp_solver`."""
+
+_SLACK_ORDERS = ("interleaved", "last")
+_HIT = 0.99  # a step with |dx|_inf >= _HIT * r "reached" the trust region
+
+
+# --------------------------------------------------------------------------------------------
+# The problem interface.
+# --------------------------------------------------------------------------------------------
+
+
+@runtime_checkable
+class NlpModel(Protocol):
+    """A nonlinear program in the matrix form the SQP iterates on.
+
+    Attributes
+    ----------
+    n : int
+        Number of variables.
+    lower, upper : (n,) float arrays
+        Variable bounds (``-inf`` / ``+inf`` allowed; ``lower == upper`` fixes a variable).
+        They are enforced exactly: the start is clipped into them and every step keeps them.
+
+    Methods
+    -------
+    cost(x) -> (value, grad, hess)
+        ``value`` float, ``grad`` (n,), ``hess`` scipy.sparse (n, n) symmetric PSD model
+        Hessian (exact for quadratic costs, a quasi-Newton model otherwise). Returning the
+        same object on every call is allowed (and cheaper).
+    constraints(x) -> (c, J, lo, hi)
+        Linearisation at x: after a step dx the rows mean ``lo <= c + J dx <= hi``; ``c``,
+        ``lo``, ``hi`` (R,), ``J`` scipy.sparse (R, n). R may change between calls (collision
+        rows come and go); rows with ``lo == hi`` are equalities, ``+-inf`` a missing side.
+
+    A model may also expose ``row_blocks`` (list of ``(name, start, stop)`` describing the rows
+    of its latest ``constraints`` call) for logging; the solver does not need it.
+    """
+
+    n: int
+    lower: np.ndarray
+    upper: np.ndarray
+
+    def cost(self, x: np.ndarray) -> tuple[float, np.ndarray, sp.spmatrix]: ...
+
+    def constraints(self, x: np.ndarray
+                    ) -> tuple[np.ndarray, sp.spmatrix, np.ndarray, np.ndarray]: ...
+
+
+# --------------------------------------------------------------------------------------------
+# Settings, status, result.
+# --------------------------------------------------------------------------------------------
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
+
+
+@dataclass(frozen=True)
+class SQPSettings:
+    """Settings of the trust-region SQP; the field docs are the list of defaults.
+
+    Lengths are in variable units (rad for joints, m for a point robot); the constraint
+    tolerance is in constraint units (m for signed distances).
+    """
+
+    max_iter: int = 200
+    """Maximum number of QP solves (trial steps, accepted or not), >= 1. Default 200."""
+    trust_radius: float = 0.1
+    """Initial trust-region half width r of the box |dx|_inf <= r (> 0, variable units);
+    also the value r is reset to (at least) when the penalty grows. Default 0.1."""
+    min_trust_radius: float = 1e-4
+    """r below this ends the inner loop as collapsed (> 0, <= trust_radius). Default 1e-4."""
+    max_trust_radius: float = 1.0
+    """Largest r (>= trust_radius). Default 1.0."""
+    shrink: float = 0.25
+    """Factor on r after a rejected step, in (0, 1). Default 0.25."""
+    grow: float = 2.0
+    """Factor on r after a very good step that reached the trust region (>= 1). Default 2."""
+    accept_ratio: float = 0.25
+    """eta: accept a step when actual / predicted merit reduction >= eta, in (0, 1).
+    Default 0.25 (TrajOpt's improve_ratio_threshold)."""
+    grow_ratio: float = 0.75
+    """Grow r when the ratio is at least this, in [accept_ratio, 1]. Default 0.75."""
+    penalty: float = 10.0
+    """Initial l1 penalty weight mu on constraint violations (> 0, cost units per constraint
+    unit). Default 10 (TrajOpt's initial merit coefficient)."""
+    penalty_growth: float = 10.0
+    """Factor on mu when an inner loop ends infeasible (> 1). Default 10."""
+    max_penalty: float = 1e6
+    """Largest mu (>= penalty); an inner loop ending infeasible at this mu gives INFEASIBLE.
+    Default 1e6."""
+    constraint_tol: float = 1e-4
+    """Largest constraint violation (inf-norm, constraint units: m) counted as feasible (> 0).
+    Default 1e-4."""
+    step_tol: float = 1e-6
+    """An accepted step with |dx|_inf below this (inside the trust region) ends the inner loop
+    (>= 0, variable units). Default 1e-6."""
+    cost_rtol: float = 1e-6
+    """A predicted or actual merit change below ``cost_rtol * max(1, |merit|)`` ends the inner
+    loop (>= 0). Default 1e-6."""
+    qp_solver: str = "admm"
+    """QP backend: "admm" (ours, `AdmmWorkspace`), "osqp" or "clarabel" (through Drake).
+    Unknown names raise SolverNotFound. Default "admm"."""
+    admm: ADMMSettings = field(default_factory=lambda: ADMMSettings(polish=True))
+    """Settings of the ADMM backend; with "osqp" its eps_abs / eps_rel / max_iter are passed
+    to OSQP. Default ``ADMMSettings(polish=True)``: polishing makes the step exact on the
+    guessed active set, so the predicted merit reduction (which weighs the linearised
+    violation by mu) is not swamped by the ADMM's primal residual near convergence."""
+    slack_order: str = "interleaved"
+    """Placement of the slack variables among the QP variables: "interleaved" (each right
+    after the last variable its row touches, keeps the KKT matrix banded) or "last" (all after
+    dx). Default "interleaved"."""
+    verbose: bool = False
+    """Log one line per trial at INFO level (otherwise DEBUG). Default False."""
+    dump_qps_to: str | os.PathLike | None = None
+    """Folder where every QP is written as ``sqp_qp_<solve>_<trial>.npz`` with
+    `QPProblem.save` (None disables). Default None."""
+
+    def __post_init__(self) -> None:
+        def need(ok: bool, name: str, what: str) -> None:
+            if not ok:
+                raise SettingsError(
+                    f"SQPSettings.{name} must be {what}; got {getattr(self, name)!r}")
+
+        def pos(name: str) -> None:
+            v = getattr(self, name)
+            need(isinstance(v, (int, float, np.number)) and not isinstance(v, bool)
+                 and np.isfinite(v) and v > 0, name, "a finite number > 0")
+
+        def nonneg(name: str) -> None:
+            v = getattr(self, name)
+            need(isinstance(v, (int, float, np.number)) and not isinstance(v, bool)
+                 and np.isfinite(v) and v >= 0, name, "a finite number >= 0")
+
+        need(_is_int(self.max_iter) and self.max_iter >= 1, "max_iter", "an int >= 1")
+        for name in ("trust_radius", "min_trust_radius", "max_trust_radius", "penalty",
+                     "max_penalty", "constraint_tol", "shrink", "grow", "penalty_growth",
+                     "accept_ratio", "grow_ratio"):
+            pos(name)
+        nonneg("step_tol")
+        nonneg("cost_rtol")
+        need(self.min_trust_radius <= self.trust_radius, "min_trust_radius",
+             f"<= trust_radius = {self.trust_radius}")
+        need(self.max_trust_radius >= self.trust_radius, "max_trust_radius",
+             f">= trust_radius = {self.trust_radius}")
+        need(self.shrink < 1.0, "shrink", "in (0, 1)")
+        need(self.grow >= 1.0, "grow", ">= 1")
+        need(self.accept_ratio < 1.0, "accept_ratio", "in (0, 1)")
+        need(self.accept_ratio <= self.grow_ratio <= 1.0, "grow_ratio",
+             f"in [accept_ratio = {self.accept_ratio}, 1]")
+        need(self.penalty_growth > 1.0, "penalty_growth", "> 1")
+        need(self.max_penalty >= self.penalty, "max_penalty", f">= penalty = {self.penalty}")
+        if not isinstance(self.qp_solver, str) or self.qp_solver not in QP_SOLVERS:
+            raise SolverNotFound(
+                f"SQPSettings.qp_solver must be one of {list(QP_SOLVERS)}; got {self.qp_solver!r}")
+        need(isinstance(self.admm, ADMMSettings), "admm", "an ADMMSettings")
+        need(self.slack_order in _SLACK_ORDERS, "slack_order", f"one of {list(_SLACK_ORDERS)}")
+        need(isinstance(self.verbose, (bool, np.bool_)), "verbose", "a bool")
+        need(self.dump_qps_to is None or isinstance(self.dump_qps_to, (str, os.PathLike)),
+             "dump_qps_to", "None or a folder path")
+
+    def as_dict(self) -> dict[str, Any]:
+        """All fields as a plain dict (nested ADMM settings as a dict), for benchmark logs."""
+        d = dataclasses.asdict(self)
+        if d["dump_qps_to"] is not None:
+            d["dump_qps_to"] = os.fspath(d["dump_qps_to"])
+        return d
+
+    @classmethod
+    def from_options(cls, options: dict[str, Any],
+                     base: SQPSettings | None = None) -> SQPSettings:
+        """``base`` with fields replaced from ``options``; ``"admm.<field>"`` keys set fields of
+        the nested ADMMSettings. Unknown keys raise SettingsError."""
+        base = base or cls()
+        names = {f.name for f in dataclasses.fields(cls)} - {"admm"}
+        admm_opts = {k[5:]: v for k, v in options.items() if k.startswith("admm.")}
+        own = {k: v for k, v in options.items() if not k.startswith("admm.")}
+        unknown = sorted(set(own) - names)
+        if unknown:
+            raise SettingsError(f"Unrecognized SQP settings {unknown}; expected keys among "
+                                f"{sorted(names)} or 'admm.<ADMMSettings field>'")
+        fixed = {}
+        for k, v in own.items():
+            if isinstance(getattr(base, k), bool) and _is_int(v):
+                v = bool(v)
+            elif isinstance(getattr(base, k), float) and _is_int(v):
+                v = float(v)
+            fixed[k] = v
+        if admm_opts:
+            fixed["admm"] = ADMMSettings.from_options(admm_opts, base.admm)
+        return dataclasses.replace(base, **fixed)
+
+
+class SqpStatus(enum.Enum):
+    """Outcome of an SQP solve."""
+
+    CONVERGED = "converged"
+    """Feasible (violation <= constraint_tol) and the step or the merit change became small."""
+    INFEASIBLE = "infeasible"
+    """The inner loop converged with violation > constraint_tol at the largest penalty."""
+    ITERATION_LIMIT = "iteration_limit"
+    """max_iter QP solves were used before convergence."""
+    TRUST_REGION_COLLAPSED = "trust_region_collapsed"
+    """r fell below min_trust_radius without an acceptable step (the model disagrees with the
+    problem: wrong gradients, nonsmooth constraints, inaccurate QP solves); x may be feasible
+    (see `SqpResult.feasible`)."""
+    QP_FAILURE = "qp_failure"
+    """The QP backend failed (non-convex Hessian, infeasible or unbounded QP, solver error)."""
+    STOPPED = "stopped"
+    """The callback returned True."""
+
+    @property
+    def success(self) -> bool:
+        """True for CONVERGED only."""
+        return self is SqpStatus.CONVERGED
+
+
+@dataclass
+class SqpResult:
+    """Result of `SqpSolver.solve_model` (also `SqpSolver.last_details` after ``Solve``).
+
+    ``x`` (n,) final iterate (inside the bounds); ``cost`` the model's cost at x;
+    ``violation`` the largest constraint violation at x (constraint units);
+    ``iterations`` QP solves; ``n_evals`` model evaluations (each is one ``cost`` plus one
+    ``constraints`` call); ``penalty`` / ``trust_radius`` the final mu and r; ``history`` one
+    dict per QP solve (keys: iter, merit, cost, violation, step_norm, trust_radius, penalty,
+    qp_status, qp_iterations, qp_time, eval_time, accepted, n_rows, predicted, actual, ratio,
+    build_time, event); ``timings`` seconds spent in qp (backend incl. its setup), build (our
+    QP assembly), cost, constraints and total; ``message`` a human-readable reason;
+    ``linear_solver`` the ADMM factorisation used last ("banded" / "lu") or the backend name;
+    ``constraint_tol`` the feasibility tolerance used (for `feasible`).
+    """
+
+    x: np.ndarray
+    status: SqpStatus
+    cost: float
+    violation: float
+    iterations: int
+    n_evals: int
+    history: list[dict[str, Any]] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+    penalty: float = np.nan
+    trust_radius: float = np.nan
+    message: str = ""
+    linear_solver: str = ""
+    constraint_tol: float = np.nan
+
+    @property
+    def success(self) -> bool:
+        """True when ``status`` is CONVERGED."""
+        return self.status.success
+
+    @property
+    def feasible(self) -> bool:
+        """True when the final violation is within ``constraint_tol`` (the one used)."""
+        return bool(self.violation <= self.constraint_tol)
+
+
+# --------------------------------------------------------------------------------------------
+# Model evaluation.
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class _Point:
+    """The model evaluated at x (cost, gradient, Hessian, linearised rows, violation)."""
+
+    x: np.ndarray
+    f: float
+    g: np.ndarray
+    H: sp.spmatrix
+    c: np.ndarray
+    J: sp.csr_matrix
+    lo: np.ndarray
+    hi: np.ndarray
+    viol_l1: float
+    viol_max: float
+
+
+def _violation(c: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[float, float]:
+    """(l1, inf) norms of the violation of ``lo <= c <= hi``."""
+    if c.size == 0:
+        return 0.0, 0.0
+    with np.errstate(invalid="ignore"):
+        v = np.maximum(lo - c, 0.0) + np.maximum(c - hi, 0.0)
+    return float(v.sum()), float(v.max())
+
+
+def _evaluate(model: NlpModel, x: np.ndarray, timings: dict[str, float]) -> _Point | None:
+    """Evaluate and validate ``model`` at ``x``; None when a value is not finite."""
+    n = x.size
+    t0 = time.perf_counter()
+    f, g, H = model.cost(x)
+    t1 = time.perf_counter()
+    c, J, lo, hi = model.constraints(x)
+    t2 = time.perf_counter()
+    timings["cost"] += t1 - t0
+    timings["constraints"] += t2 - t1
+    f = float(f)
+    g = np.asarray(g, dtype=np.float64).reshape(-1)
+    if g.size != n:
+        raise ProblemError(f"NlpModel.cost must return a gradient of .size = {n}. "
+                           f"Got .size = {g.size} instead.")
+    if not sp.issparse(H):
+        H = sp.csr_matrix(np.asarray(H, dtype=np.float64))
+    if H.shape != (n, n):
+        raise ProblemError(f"NlpModel.cost must return a Hessian of shape {(n, n)}; "
+                           f"got shape {H.shape}")
+    c = np.asarray(c, dtype=np.float64).reshape(-1)
+    R = c.size
+    J = sp.csr_matrix(J) if sp.issparse(J) else sp.csr_matrix(np.asarray(J, dtype=np.float64)
+                                                             .reshape(R, n))
+    lo = np.asarray(lo, dtype=np.float64).reshape(-1)
+    hi = np.asarray(hi, dtype=np.float64).reshape(-1)
+    if J.shape != (R, n) or lo.size != R or hi.size != R:
+        raise ProblemError(
+            f"NlpModel.constraints must return c (R,), J (R, {n}), lo (R,), hi (R,) with one R; "
+            f"got c {c.shape}, J {J.shape}, lo {lo.shape}, hi {hi.shape}")
+    if np.any(lo > hi) or np.any(np.isnan(lo)) or np.any(np.isnan(hi)):
+        i = int(np.flatnonzero(~(lo <= hi))[0])
+        raise ProblemError(f"NlpModel.constraints must return lo <= hi (no NaN); got "
+                           f"lo[{i}] = {lo[i]}, hi[{i}] = {hi[i]}")
+    if not (np.isfinite(f) and np.all(np.isfinite(g)) and np.all(np.isfinite(c))
+            and np.all(np.isfinite(J.data)) and np.all(np.isfinite(H.data))):
+        return None
+    l1, mx = _violation(c, lo, hi)
+    return _Point(x=x, f=f, g=g, H=H, c=c, J=J, lo=lo, hi=hi, viol_l1=l1, viol_max=mx)
+
+
+# --------------------------------------------------------------------------------------------
+# QP assembly.
+# --------------------------------------------------------------------------------------------
+
+
+class _Linearization:
+    """The elastic QP of one iterate, built once and re-used by the trials at that iterate.
+
+    QP variables are ``[dx (n); s_lo (nlo); s_hi (nhi)]`` in "natural" order, placed at
+    positions ``pos`` of the QP vector. Rows: R constraint rows, n trust-region/bound rows,
+    ns slack rows ``s >= 0``. Only the bound rows' limits and the slack cost change between
+    trials at the same iterate.
+    """
+
+    def __init__(self, pt: _Point, slack_order: str) -> None:
+        n = pt.x.size
+        J = pt.J
+        R = J.shape[0]
+        rows_lo = np.flatnonzero(np.isfinite(pt.lo))
+        rows_hi = np.flatnonzero(np.isfinite(pt.hi))
+        nlo, nhi = rows_lo.size, rows_hi.size
+        ns = nlo + nhi
+        N = n + ns
+        if slack_order == "interleaved" and ns:
+            nonempty = np.diff(J.indptr) > 0
+            last = np.full(R, n, dtype=np.int64)  # empty rows: slacks at the end
+            if J.nnz:
+                last[nonempty] = np.maximum.reduceat(J.indices, J.indptr[:-1][nonempty])
+            keys = np.concatenate([2 * np.arange(n), 2 * last[rows_lo] + 1,
+                                   2 * last[rows_hi] + 1])
+            order = np.argsort(keys, kind="stable")
+            pos = np.empty(N, dtype=np.int64)
+            pos[order] = np.arange(N)
+        else:
+            pos = np.arange(N)
+        Jc = J.tocoo()
+        pdx, pslo, pshi = pos[:n], pos[n:n + nlo], pos[n + nlo:]
+        m = R + n + ns
+        arow = np.concatenate([Jc.row, rows_lo, rows_hi, R + np.arange(n + ns)])
+        acol = np.concatenate([pdx[Jc.col], pslo, pshi, pdx, pos[n:]])
+        aval = np.concatenate([Jc.data, np.ones(nlo), -np.ones(nhi), np.ones(n + ns)])
+        self.A = sp.csc_matrix((aval, (arow, acol)), shape=(m, N))
+        Hc = pt.H.tocoo()
+        self.P = sp.csc_matrix((Hc.data, (pdx[Hc.row], pdx[Hc.col])), shape=(N, N))
+        self.l = np.empty(m)
+        self.u = np.empty(m)
+        self.l[:R] = pt.lo - pt.c
+        self.u[:R] = pt.hi - pt.c
+        self.l[R + n:] = 0.0
+        self.u[R + n:] = np.inf
+        self.q = np.zeros(N)
+        self.q[pdx] = pt.g
+        # Feasible primal start: dx = 0, slacks at the current violation.
+        self.start = np.zeros(N)
+        self.start[pslo] = np.maximum(pt.lo[rows_lo] - pt.c[rows_lo], 0.0)
+        self.start[pshi] = np.maximum(pt.c[rows_hi] - pt.hi[rows_hi], 0.0)
+        self.n, self.R, self.N, self.ns = n, R, N, ns
+        self.pos_dx, self.pos_s = pdx, pos[n:]
+
+    def problem(self, box_lo: np.ndarray, box_hi: np.ndarray, mu: float) -> QPProblem:
+        """The QP for a trust-region box ``[box_lo, box_hi]`` on dx and penalty ``mu``."""
+        R, n = self.R, self.n
+        self.l[R:R + n] = box_lo
+        self.u[R:R + n] = box_hi
+        self.q[self.pos_s] = mu
+        return QPProblem(P=self.P, q=self.q, A=self.A, l=self.l, u=self.u)
+
+
+# --------------------------------------------------------------------------------------------
+# QP backends.
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class _QPOutcome:
+    x: np.ndarray | None
+    status: str
+    failed: bool
+    iterations: int
+    time: float
+    linear_solver: str = ""
+
+
+class _AdmmBackend:
+    """ADMM through a kept `AdmmWorkspace` (vector updates on re-solves, rho carried over)."""
+
+    _FAILED = (QPStatus.NON_CONVEX, QPStatus.PRIMAL_INFEASIBLE, QPStatus.DUAL_INFEASIBLE)
+
+    def __init__(self, settings: ADMMSettings) -> None:
+        self.settings = settings
+        self.ws: AdmmWorkspace | None = None
+        self.rho = settings.rho
+
+    def solve(self, problem: QPProblem, start: np.ndarray, same_matrices: bool) -> _QPOutcome:
+        t0 = time.perf_counter()
+        try:
+            if same_matrices and self.ws is not None and self.ws.problem.A.shape == problem.A.shape:
+                self.ws.update(q=problem.q, l=problem.l, u=problem.u)
+            else:
+                st = self.settings
+                if self.rho != st.rho:
+                    st = dataclasses.replace(st, rho=self.rho)
+                self.ws = AdmmWorkspace(problem, st)
+                self.ws.warm_start(start, None)
+        except _NotPositiveDefinite as exc:
+            self.ws = None
+            logger.warning("SQP: ADMM found the QP non-convex (%s)", exc)
+            return _QPOutcome(None, QPStatus.NON_CONVEX.value, True, 0,
+                              time.perf_counter() - t0)
+        res = self.ws.solve()
+        self.rho = float(res.rho) if np.isfinite(res.rho) else self.settings.rho
+        failed = res.status in self._FAILED
+        return _QPOutcome(None if failed else res.x, res.status.value, failed, res.iterations,
+                          time.perf_counter() - t0, res.linear_solver)
+
+
+class _DrakeBackend:
+    """OSQP or Clarabel through Drake, on a MathematicalProgram built from the matrices."""
+
+    def __init__(self, name: str, admm: ADMMSettings) -> None:
+        self.name = name
+        self.solver = OsqpSolver() if name == "osqp" else ClarabelSolver()
+        if not self.solver.available():
+            raise SolverNotFound(f"QP solver {name!r} is not available in this pydrake build")
+        self.options = SolverOptions()
+        if name == "osqp":
+            sid = OsqpSolver.id()
+            self.options.SetOption(sid, "eps_abs", max(admm.eps_abs, 1e-10))
+            self.options.SetOption(sid, "eps_rel", max(admm.eps_rel, 1e-10))
+            self.options.SetOption(sid, "max_iter", int(admm.max_iter) * 5)
+            self.options.SetOption(sid, "polishing", 1)
+
+    def solve(self, problem: QPProblem, start: np.ndarray, same_matrices: bool) -> _QPOutcome:
+        t0 = time.perf_counter()
+        prog = MathematicalProgram()
+        z = prog.NewContinuousVariables(problem.n, "z")
+        prog.AddQuadraticCost(problem.P.toarray(), problem.q, z, is_convex=True)
+        if problem.m:
+            prog.AddLinearConstraint(problem.A, problem.l, problem.u, z)
+        res = self.solver.Solve(prog, start, self.options)
+        sr = res.get_solution_result()
+        x = res.GetSolution(z) if sr in (SolutionResult.kSolutionFound,
+                                         SolutionResult.kIterationLimit) else None
+        if x is not None and not np.all(np.isfinite(x)):
+            x = None
+        details = res.get_solver_details()
+        iters = int(getattr(details, "iter", getattr(details, "iterations", 0)))
+        return _QPOutcome(x, sr.name, x is None, iters, time.perf_counter() - t0, self.name)
+
+
+def _make_backend(settings: SQPSettings):
+    if settings.qp_solver == "admm":
+        return _AdmmBackend(settings.admm)
+    return _DrakeBackend(settings.qp_solver, settings.admm)
+
+
+# --------------------------------------------------------------------------------------------
+# The solver.
+# --------------------------------------------------------------------------------------------
+
+_SOLVER_ID = SolverId("SQP")
+
+_STATUS_TO_DRAKE = {
+    SqpStatus.CONVERGED: SolutionResult.kSolutionFound,
+    SqpStatus.INFEASIBLE: SolutionResult.kInfeasibleConstraints,
+    SqpStatus.ITERATION_LIMIT: SolutionResult.kIterationLimit,
+    SqpStatus.TRUST_REGION_COLLAPSED: SolutionResult.kSolverSpecificError,
+    SqpStatus.QP_FAILURE: SolutionResult.kSolverSpecificError,
+    SqpStatus.STOPPED: SolutionResult.kIterationLimit,
+}
+
+
+class SqpSolver(SolverInterface):
+    """l1 exact-penalty trust-region SQP (see the module docstring), also a Drake solver.
+
+    `solve_model` runs on any `NlpModel`. As a ``SolverInterface``,
+    ``Solve(prog, initial_guess=None, solver_options=None[, result])`` wraps ``prog`` in a
+    `ProgramNlp` (with the constructor's ``fast_constraints``) and returns (or fills) a
+    ``MathematicalProgramResult`` built as `AdmmSolver` does (a carrier LP result holding our x
+    and cost: its solver id and details stay CLP's); our `SqpResult` is `last_details`.
+    Options set for ``SqpSolver.id()`` in ``solver_options`` override settings fields
+    (``"admm.<field>"`` for the nested ADMM settings). The ADMM step size is carried from
+    one solve to the next of the same solver object (continuation warm start).
+    """
+
+    def __init__(self, settings: SQPSettings | None = None,
+                 fast_constraints: dict[str, Any] | None = None) -> None:
+        SolverInterface.__init__(self)
+        if settings is not None and not isinstance(settings, SQPSettings):
+            raise SettingsError(f"settings must be an SQPSettings; got {type(settings).__name__}")
+        self.settings = settings or SQPSettings()
+        self.fast_constraints = fast_constraints
+        self.last_details: SqpResult | None = None
+        self._backend = None
+        self._backend_key = None
+        self._n_solves = 0
+
+    # -- SolverInterface ----------------------------------------------------------------------
+    @staticmethod
+    def id() -> SolverId:
+        """The SolverId under which options are read ("SQP")."""
+        return _SOLVER_ID
+
+    def available(self) -> bool:
+        return True
+
+    def enabled(self) -> bool:
+        return True
+
+    def solver_id(self) -> SolverId:
+        return _SOLVER_ID
+
+    def AreProgramAttributesSatisfied(self, prog: MathematicalProgram) -> bool:
+        return self.ExplainUnsatisfiedProgramAttributes(prog) == ""
+
+    def ExplainUnsatisfiedProgramAttributes(self, prog: MathematicalProgram) -> str:
+        vtypes = {str(v.get_type()) for v in prog.decision_variables()}
+        bad = sorted(vtypes - {"Type.CONTINUOUS"})
+        return f"SqpSolver needs continuous variables; got {bad}" if bad else ""
+
+    def settings_for(self, solver_options: SolverOptions | None) -> SQPSettings:
+        """Constructor settings with the options given for ``SqpSolver.id()`` applied."""
+        if solver_options is None:
+            return self.settings
+        opts = dict(solver_options.options.get(_SOLVER_ID.name(), {}))
+        if solver_options.options.get("Drake", {}).get("kPrintToConsole"):
+            opts.setdefault("verbose", True)
+        return SQPSettings.from_options(opts, self.settings) if opts else self.settings
+
+    def Solve(self, prog, initial_guess=None, solver_options=None, result=None):
+        settings = self.settings_for(solver_options)
+        out, details = self._solve_program(prog, initial_guess, settings, result)
+        return out if result is None else None
+
+    def _solve_program(self, prog, x0, settings, result=None):
+        why = self.ExplainUnsatisfiedProgramAttributes(prog)
+        if why:
+            raise ProblemError(why)
+        model = ProgramNlp(prog, self.fast_constraints)
+        if x0 is None:
+            x0 = prog.GetInitialGuess(prog.decision_variables())
+        x0 = np.asarray(x0, dtype=np.float64).reshape(-1)
+        if x0.size != model.n:
+            raise ProblemError(f"initial_guess must have .size = {model.n}. "
+                               f"Got .size = {x0.size} instead.")
+        x0 = np.where(np.isnan(x0), 0.0, x0)
+        details = self.solve_model(model, x0, settings=settings)
+        out = _carrier_result(prog, details.x, details.cost, _STATUS_TO_DRAKE[details.status],
+                              result)
+        return out, details
+
+    # -- the SQP loop ---------------------------------------------------------------------------
+    def _get_backend(self, settings: SQPSettings):
+        key = (settings.qp_solver, settings.admm)
+        if self._backend is None or self._backend_key != key:
+            self._backend = _make_backend(settings)
+            self._backend_key = key
+        return self._backend
+
+    def solve_model(self, model: NlpModel, x0, callback: Callable[[dict], Any] | None = None,
+                    settings: SQPSettings | None = None) -> SqpResult:
+        """Minimise ``model`` from ``x0`` (n,); return an `SqpResult` (also `last_details`).
+
+        ``callback(info)`` is called after every QP solve with the history entry plus ``"x"``
+        (the current iterate); returning True stops with status STOPPED. ``settings``
+        overrides the constructor's for this call. Bad model output raises ProblemError.
+        """
+        s = settings or self.settings
+        t_start = time.perf_counter()
+        log = logger.info if s.verbose else logger.debug
+        n = int(model.n)
+        lower = np.asarray(model.lower, dtype=np.float64).reshape(-1)
+        upper = np.asarray(model.upper, dtype=np.float64).reshape(-1)
+        x0 = np.asarray(x0, dtype=np.float64).reshape(-1)
+        if lower.size != n or upper.size != n:
+            raise ProblemError(f"NlpModel.lower/upper must have .size = {n}; "
+                               f"got {lower.size} and {upper.size}")
+        if x0.size != n or not np.all(np.isfinite(x0)):
+            raise ProblemError(f"x0 must be finite with .size = {n}. Got .size = {x0.size} "
+                               f"(finite: {bool(np.all(np.isfinite(x0)))}) instead.")
+        timings = {"qp": 0.0, "build": 0.0, "cost": 0.0, "constraints": 0.0, "total": 0.0}
+        crossed = np.flatnonzero(lower > upper)
+        x = np.clip(x0, lower, upper) if crossed.size == 0 else x0.copy()
+        pt = _evaluate(model, x, timings)
+        if pt is None:
+            raise ProblemError("the model returned a non-finite cost, gradient, Hessian or "
+                               "constraint value at the initial point")
+        backend = self._get_backend(s)
+        self._n_solves += 1
+        solve_no = self._n_solves
+        if s.dump_qps_to is not None:
+            os.makedirs(s.dump_qps_to, exist_ok=True)
+        mu, r = float(s.penalty), float(s.trust_radius)
+        history: list[dict[str, Any]] = []
+        n_evals, k = 1, 0
+        status: SqpStatus | None = None
+        message = ""
+        lin: _Linearization | None = None
+        same = False  # QP matrices unchanged since the previous solve (a retry at the same x)
+        linear_solver = ""
+        if crossed.size:
+            i = int(crossed[0])
+            status = SqpStatus.INFEASIBLE
+            message = f"variable bounds cross: lower[{i}] = {lower[i]} > upper[{i}] = {upper[i]}"
+        while status is None:
+            if k >= s.max_iter:
+                status = SqpStatus.ITERATION_LIMIT
+                message = f"{s.max_iter} QP solves"
+                break
+            tb = time.perf_counter()
+            if lin is None:
+                lin = _Linearization(pt, s.slack_order)
+                same = False
+            box_lo = np.maximum(lower - x, -r)
+            box_hi = np.minimum(upper - x, r)
+            problem = lin.problem(box_lo, box_hi, mu)
+            build_time = time.perf_counter() - tb
+            timings["build"] += build_time
+            if s.dump_qps_to is not None:
+                problem.save(os.path.join(s.dump_qps_to, f"sqp_qp_{solve_no:03d}_{k:04d}.npz"))
+            out = backend.solve(problem, lin.start, same)
+            same = True
+            k += 1
+            timings["qp"] += out.time
+            linear_solver = out.linear_solver or linear_solver
+            entry = {"iter": k, "trust_radius": r, "penalty": mu, "qp_status": out.status,
+                     "qp_iterations": out.iterations, "qp_time": out.time,
+                     "build_time": build_time, "n_rows": lin.R, "eval_time": 0.0,
+                     "accepted": False, "predicted": np.nan, "actual": np.nan, "ratio": np.nan,
+                     "step_norm": 0.0, "event": ""}
+            if out.failed:
+                status = SqpStatus.QP_FAILURE
+                message = f"QP backend {s.qp_solver!r} returned {out.status}"
+                entry.update(merit=pt.f + mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max,
+                             event="qp_failure")
+                history.append(entry)
+                break
+            dx = np.clip(out.x[lin.pos_dx], box_lo, box_hi)
+            step = float(np.max(np.abs(dx), initial=0.0))
+            lin_c = pt.c + pt.J @ dx
+            model_viol, _ = _violation(lin_c, pt.lo, pt.hi)
+            phi0 = pt.f + mu * pt.viol_l1
+            model_phi = pt.f + float(pt.g @ dx + 0.5 * dx @ (pt.H @ dx)) + mu * model_viol
+            pred = phi0 - model_phi
+            ftol = s.cost_rtol * max(1.0, abs(phi0))
+            hit = step >= _HIT * r
+            inner_end = ""
+            entry.update(predicted=pred, step_norm=step)
+            if pred <= ftol:
+                if hit and r < s.trust_radius:
+                    r = min(r * s.grow, s.max_trust_radius)  # tiny region, not stationarity
+                    entry["event"] = "expand"
+                else:
+                    inner_end = "stationary"
+            else:
+                te = time.perf_counter()
+                trial = _evaluate(model, x + dx, timings)
+                entry["eval_time"] = time.perf_counter() - te
+                n_evals += 1
+                phi1 = trial.f + mu * trial.viol_l1 if trial is not None else np.inf
+                actual = phi0 - phi1
+                ratio = actual / pred
+                entry.update(actual=actual, ratio=ratio)
+                if ratio >= s.accept_ratio:
+                    entry["accepted"] = True
+                    x, pt, lin = trial.x, trial, None
+                    if ratio >= s.grow_ratio and hit:
+                        r = min(r * s.grow, s.max_trust_radius)
+                    elif not hit and (step <= s.step_tol or abs(actual) <= ftol):
+                        inner_end = "small_step" if step <= s.step_tol else "small_change"
+                else:
+                    r *= s.shrink
+                    if r < s.min_trust_radius:
+                        inner_end = "collapsed"
+            entry.update(merit=pt.f + mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max)
+            if inner_end:
+                entry["event"] = inner_end
+                if pt.viol_max <= s.constraint_tol:
+                    status = (SqpStatus.TRUST_REGION_COLLAPSED if inner_end == "collapsed"
+                              else SqpStatus.CONVERGED)
+                    message = f"feasible, inner loop ended: {inner_end}"
+                elif mu >= s.max_penalty:
+                    status = (SqpStatus.TRUST_REGION_COLLAPSED if inner_end == "collapsed"
+                              else SqpStatus.INFEASIBLE)
+                    message = (f"violation {pt.viol_max:.3e} > {s.constraint_tol:g} at the "
+                               f"largest penalty {mu:g} (inner loop ended: {inner_end})")
+                else:
+                    mu = min(mu * s.penalty_growth, s.max_penalty)
+                    r = max(r, s.trust_radius)
+                    same = False
+                    entry["event"] = inner_end + "+penalty"
+            history.append(entry)
+            log("sqp %3d: merit %.6e cost %.6e viol %.2e step %.2e r %.2e mu %.0e ratio %.3f "
+                "qp %s/%d %s", k, entry["merit"], entry["cost"], entry["violation"], step,
+                entry["trust_radius"], entry["penalty"], entry["ratio"], out.status,
+                out.iterations, entry["event"])
+            if callback is not None and status is None:
+                if callback({**entry, "x": x.copy()}):
+                    status = SqpStatus.STOPPED
+                    message = "stopped by the callback"
+        timings["total"] = time.perf_counter() - t_start
+        res = SqpResult(x=x, status=status, cost=pt.f, violation=pt.viol_max, iterations=k,
+                        n_evals=n_evals, history=history, timings=timings, penalty=mu,
+                        trust_radius=r, message=message, linear_solver=linear_solver,
+                        constraint_tol=s.constraint_tol)
+        log("sqp: %s after %d QPs (%s): cost %.6e violation %.2e", status.value, k, message,
+            res.cost, res.violation)
+        self.last_details = res
+        return res
+
+
+# --------------------------------------------------------------------------------------------
+# MathematicalProgram adapter.
+# --------------------------------------------------------------------------------------------
+
+
+class _Bfgs:
+    """Damped BFGS model (Powell 1978) of one generic cost binding's Hessian, k x k."""
+
+    def __init__(self, k: int, init: float) -> None:
+        self.B = init * np.eye(k)
+        self.x = None
+        self.g = None
+        self.scaled = False
+
+    def update(self, x: np.ndarray, g: np.ndarray) -> None:
+        if self.x is not None:
+            s_, y_ = x - self.x, g - self.g
+            ss = float(s_ @ s_)
+            if ss > 1e-24:
+                sy = float(s_ @ y_)
+                if not self.scaled and sy > 1e-12 * ss:
+                    # Shanno-Phua scaling of the initial matrix on the first usable pair.
+                    self.B = (float(y_ @ y_) / sy) * np.eye(len(x))
+                    self.scaled = True
+                Bs = self.B @ s_
+                sBs = float(s_ @ Bs)
+                if sBs > 1e-300:
+                    theta = 1.0 if sy >= 0.2 * sBs else 0.8 * sBs / (sBs - sy)
+                    rr = theta * y_ + (1.0 - theta) * Bs
+                    self.B = self.B - np.outer(Bs, Bs) / sBs + np.outer(rr, rr) / float(s_ @ rr)
+                    self.B = 0.5 * (self.B + self.B.T)
+        self.x, self.g = x.copy(), g.copy()
+
+
+class ProgramNlp:
+    """A pydrake ``MathematicalProgram`` as an `NlpModel` (variables in
+    ``prog.decision_variables()`` order).
+
+    - bounding boxes -> ``lower`` / ``upper`` (intersected);
+    - linear (in)equality constraints -> rows with a constant Jacobian;
+    - quadratic costs exactly (a non-convex one contributes its exact value and gradient, and
+      the PSD part of its Hessian, eigenvalues clipped at 0, to the model Hessian); linear costs;
+    - any other cost by automatic differentiation of its evaluator, with a per-binding damped
+      BFGS model Hessian (Powell damping keeps it positive definite; initial matrix
+      ``generic_hessian_init * I``, rescaled by y'y / s'y at the first usable pair). The
+      update uses every pair of successive evaluation points (accepted or trial);
+    - any other constraint by automatic differentiation (rows with both bounds infinite are
+      dropped), unless its description string
+      (``binding.evaluator().get_description()``) is a key of ``fast_constraints``: then
+      ``fast_constraints[desc].rows(x_b) -> (c, J, lo, hi)`` gives the rows, with ``x_b`` the
+      values of that binding's variables and ``J`` (R_b, len(x_b)) dense or sparse; R_b may
+      vary between calls.
+
+    ``row_blocks`` lists ``(name, start, stop)`` for the rows of the latest `constraints` call.
+    """
+
+    def __init__(self, prog: MathematicalProgram,
+                 fast_constraints: dict[str, Any] | None = None,
+                 generic_hessian_init: float = 1.0) -> None:
+        if not (generic_hessian_init > 0 and np.isfinite(generic_hessian_init)):
+            raise SettingsError(f"generic_hessian_init must be a finite float > 0; "
+                                f"got {generic_hessian_init!r}")
+        fast_constraints = dict(fast_constraints or {})
+        for desc, obj in fast_constraints.items():
+            if not callable(getattr(obj, "rows", None)):
+                raise ProblemError(f"fast_constraints[{desc!r}] must have a rows(x) method; "
+                                   f"got {type(obj).__name__}")
+        self.prog = prog
+        n = self.n = prog.num_vars()
+        self.lower = np.full(n, -np.inf)
+        self.upper = np.full(n, np.inf)
+        idx_of = (lambda b: np.asarray(prog.FindDecisionVariableIndices(b.variables()),
+                                       dtype=np.int64))
+        lr, lc, lv, llo, lhi = [], [], [], [], []
+        m_lin = 0
+        self._generic_cons = []  # (name, binding evaluator, idx, keep mask, lo, hi)
+        self._fast_cons = []  # (name, object, idx)
+        used_fast = set()
+        for b in prog.GetAllConstraints():
+            e = b.evaluator()
+            idx = idx_of(b)
+            desc = e.get_description()
+            if desc in fast_constraints:
+                self._fast_cons.append((desc, fast_constraints[desc], idx))
+                used_fast.add(desc)
+            elif isinstance(e, BoundingBoxConstraint):
+                np.maximum.at(self.lower, idx, np.asarray(e.lower_bound(), float).ravel())
+                np.minimum.at(self.upper, idx, np.asarray(e.upper_bound(), float).ravel())
+            elif isinstance(e, LinearConstraint):
+                S = sp.coo_matrix(e.get_sparse_A())
+                lr.append(S.row + m_lin), lc.append(idx[S.col]), lv.append(S.data)
+                llo.append(np.asarray(e.lower_bound(), float).ravel())
+                lhi.append(np.asarray(e.upper_bound(), float).ravel())
+                m_lin += e.num_constraints()
+            else:
+                lo = np.asarray(e.lower_bound(), float).ravel()
+                hi = np.asarray(e.upper_bound(), float).ravel()
+                keep = np.isfinite(lo) | np.isfinite(hi)
+                name = desc or type(e).__name__
+                self._generic_cons.append((name, e, idx, keep, lo[keep], hi[keep]))
+        unused = sorted(set(fast_constraints) - used_fast)
+        if unused:
+            raise ProblemError(f"fast_constraints keys {unused} match no constraint description "
+                               f"of the program")
+        cat = (lambda xs, dt: np.concatenate(xs).astype(dt) if xs else np.zeros(0, dt))
+        self._A_lin = sp.csr_matrix((cat(lv, float), (cat(lr, np.int64), cat(lc, np.int64))),
+                                    shape=(m_lin, n))
+        Alc = self._A_lin.tocoo()
+        self._lin_coo = (Alc.row, Alc.col, Alc.data)
+        self._lo_lin, self._hi_lin = cat(llo, float), cat(lhi, float)
+        # Costs.
+        pr, pc, pv, hr, hc, hv = [], [], [], [], [], []
+        self._q = np.zeros(n)
+        self._const = 0.0
+        self._generic_costs = []  # (evaluator, idx, _Bfgs)
+        for b in prog.GetAllCosts():
+            e = b.evaluator()
+            idx = idx_of(b)
+            if isinstance(e, QuadraticCost):
+                Q = np.asarray(e.Q(), float)
+                Q = 0.5 * (Q + Q.T)
+                ii, jj = np.meshgrid(idx, idx, indexing="ij")
+                pr.append(ii.ravel()), pc.append(jj.ravel()), pv.append(Q.ravel())
+                if not e.is_convex():
+                    w, V = np.linalg.eigh(Q)
+                    Q = (V * np.maximum(w, 0.0)) @ V.T
+                hr.append(ii.ravel()), hc.append(jj.ravel()), hv.append(Q.ravel())
+                np.add.at(self._q, idx, np.asarray(e.b(), float).ravel())
+                self._const += float(e.c())
+            elif isinstance(e, LinearCost):
+                np.add.at(self._q, idx, np.asarray(e.a(), float).ravel())
+                self._const += float(e.b())
+            else:
+                self._generic_costs.append((e, idx, _Bfgs(idx.size, generic_hessian_init)))
+        self._P = sp.csr_matrix((cat(pv, float), (cat(pr, np.int64), cat(pc, np.int64))),
+                                shape=(n, n))
+        self._P.eliminate_zeros()
+        self._Ph = sp.csr_matrix((cat(hv, float), (cat(hr, np.int64), cat(hc, np.int64))),
+                                 shape=(n, n))
+        self._Ph.eliminate_zeros()
+        if self._generic_costs:
+            self._bfgs_rows = np.concatenate([np.repeat(i, i.size) for _, i, _ in
+                                              self._generic_costs])
+            self._bfgs_cols = np.concatenate([np.tile(i, i.size) for _, i, _ in
+                                              self._generic_costs])
+        self.row_blocks: list[tuple[str, int, int]] = []
+
+    def cost(self, x: np.ndarray) -> tuple[float, np.ndarray, sp.spmatrix]:
+        """Total cost of the program at x, its gradient and the PSD model Hessian."""
+        Px = self._P @ x
+        val = float(0.5 * x @ Px + self._q @ x + self._const)
+        grad = Px + self._q
+        if not self._generic_costs:
+            return val, grad, self._Ph
+        for e, idx, bfgs in self._generic_costs:
+            xb = x[idx]
+            y = e.Eval(InitializeAutoDiff(xb))
+            val += float(np.sum(ExtractValue(y)))
+            gb = np.sum(ExtractGradient(y), axis=0)
+            np.add.at(grad, idx, gb)
+            bfgs.update(xb, gb)
+        vals = np.concatenate([bf.B.ravel() for _, _, bf in self._generic_costs])
+        Hg = sp.csr_matrix((vals, (self._bfgs_rows, self._bfgs_cols)), shape=(self.n, self.n))
+        return val, grad, self._Ph + Hg
+
+    def constraints(self, x: np.ndarray):
+        """Rows ``lo <= c + J dx <= hi`` at x: linear, then generic (autodiff), then fast."""
+        r0, c0, v0 = self._lin_coo
+        rows, cols, vals = [r0], [c0], [v0]
+        cs, los, his = [self._A_lin @ x], [self._lo_lin], [self._hi_lin]
+        m = self._A_lin.shape[0]
+        blocks = [("linear", 0, m)] if m else []
+        for name, e, idx, keep, lo, hi in self._generic_cons:
+            y = e.Eval(InitializeAutoDiff(x[idx]))
+            cb = ExtractValue(y).ravel()[keep]
+            Jb = ExtractGradient(y)[keep]
+            k = cb.size
+            rows.append(np.repeat(np.arange(k) + m, idx.size))
+            cols.append(np.tile(idx, k)), vals.append(Jb.ravel())
+            cs.append(cb), los.append(lo), his.append(hi)
+            blocks.append((name, m, m + k))
+            m += k
+        for name, obj, idx in self._fast_cons:
+            cb, Jb, lo, hi = obj.rows(x[idx])
+            cb = np.asarray(cb, float).ravel()
+            k = cb.size
+            Jc = sp.coo_matrix(Jb) if sp.issparse(Jb) else sp.coo_matrix(
+                np.asarray(Jb, float).reshape(k, idx.size))
+            if Jc.shape != (k, idx.size):
+                raise ProblemError(f"fast constraint {name!r}: J must have shape "
+                                   f"{(k, idx.size)}; got {Jc.shape}")
+            rows.append(Jc.row + m), cols.append(idx[Jc.col]), vals.append(Jc.data)
+            cs.append(cb)
+            los.append(np.broadcast_to(np.asarray(lo, float), (k,)).ravel())
+            his.append(np.broadcast_to(np.asarray(hi, float), (k,)).ravel())
+            blocks.append((name, m, m + k))
+            m += k
+        J = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(m, self.n))
+        self.row_blocks = blocks
+        return np.concatenate(cs), J, np.concatenate(los), np.concatenate(his)
+
+
+def solve_program(prog: MathematicalProgram, x0=None, settings: SQPSettings | None = None,
+                  fast_constraints: dict[str, Any] | None = None,
+                  result: MathematicalProgramResult | None = None,
+                  ) -> tuple[MathematicalProgramResult, SqpResult]:
+    """Solve ``prog`` by SQP from ``x0`` (default: the program's initial guess, NaN -> 0).
+
+    Returns (Drake result holding x, the total cost and our status mapped to a
+    SolutionResult, `SqpResult`). See `SqpSolver` for how the Drake result is built.
+    """
+    solver = SqpSolver(settings, fast_constraints)
+    return solver._solve_program(prog, x0, solver.settings, result)
