@@ -44,6 +44,8 @@ class CollisionSettings:
     gjk_rel_tol : relative GJK stopping tolerance on the distance [1e-10].
     fw_gap_tol : Frank-Wolfe duality-gap tolerance, shaped-SDF units (m) [1e-6].
     fw_max_iter : Frank-Wolfe iterations per query [40].
+    fw_smoothing : log-sum-exp temperature of the SDF inside objects during the Frank-Wolfe
+        search, m, so it does not stall on the medial-axis kinks; 0 = exact subgradients [5e-4].
     self_collision : check the robot's self-collision pairs [True].
     """
 
@@ -51,6 +53,7 @@ class CollisionSettings:
     gjk_rel_tol: float = 1e-10
     fw_gap_tol: float = 1e-6
     fw_max_iter: int = 40
+    fw_smoothing: float = 5e-4
     self_collision: bool = True
 
     def __post_init__(self) -> None:
@@ -144,16 +147,23 @@ class CollisionModel:
             self.object_bounds = np.zeros((0, 2, 3))
         self.fixed = np.arange(len(self.objects))
         self.interpolated: list[tuple[int, int]] = []
+        self.alphas = np.zeros(0)
         self.alpha = 1.0
 
     # ------------------------------------------------------------------ environment
-    def set_environment(self, fixed, interpolated=(), alpha: float = 0.0) -> None:
-        """Environment of eq. (8): ``fixed`` object indices (V_k) and (parent, leaf) pairs at alpha."""
-        if not (0.0 <= alpha <= 1.0):
+    def set_environment(self, fixed, interpolated=(), alpha=0.0) -> None:
+        """Environment of eq. (8): ``fixed`` object indices (V_k) and (parent, leaf) pairs.
+
+        ``alpha`` is one value for every pair, or one per pair (the planner's front schedule
+        gives each leaf its own alpha for one schedule parameter).
+        """
+        self.interpolated = [(int(p), int(c)) for p, c in interpolated]
+        a = np.broadcast_to(np.asarray(alpha, dtype=float), (len(self.interpolated),)).copy()
+        if np.any((a < 0.0) | (a > 1.0)) or not np.all(np.isfinite(a)):
             raise SettingsError(f"alpha must be in [0, 1]; got {alpha}")
         self.fixed = np.asarray(sorted(set(int(i) for i in fixed)), dtype=np.int64)
-        self.interpolated = [(int(p), int(c)) for p, c in interpolated]
-        self.alpha = float(alpha)
+        self.alphas = a
+        self.alpha = float(a.max()) if a.size else 1.0
 
     # ------------------------------------------------------------------ queries
     def place(self, Q: np.ndarray):
@@ -194,8 +204,8 @@ class CollisionModel:
                                         FIXED, np.full(int(keep.sum()), d_hat)))
         t_fixed = time.perf_counter()
         # Interpolated objects (eq. 10): Frank-Wolfe per (parent, leaf), vectorized over pairs.
-        for parent, leaf in self.interpolated:
-            parts.append(self._interpolated_rows(Q, poses, verts, lo, hi, parent, leaf, d_hat, reach))
+        for (parent, leaf), a in zip(self.interpolated, self.alphas):
+            parts.append(self._interpolated_rows(Q, poses, verts, lo, hi, parent, leaf, float(a), d_hat, reach))
         t_interp = time.perf_counter()
         # Self-collision.
         if self.settings.self_collision and len(self.robot.self_pairs):
@@ -249,24 +259,30 @@ class CollisionModel:
         grad = np.einsum("rj,rjn->rn", normal, J)
         return Contacts(t_idx, dist, threshold, grad, np.full(t_idx.size, kind), p_idx, o_idx, pa, normal)
 
-    def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, d_hat, reach):
+    def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, a, d_hat, reach):
         v1, v2 = self.objects[parent], self.objects[leaf]
         b = np.stack([np.minimum(v1.bounds[0], v2.bounds[0]), np.maximum(v1.bounds[1], v2.bounds[1])])
         near = np.all((lo <= b[1] + reach) & (hi >= b[0] - reach), axis=2)
         t_idx, p_idx = np.nonzero(near)
         if t_idx.size == 0:
             return None
-        a, f = self.alpha, self.shaping
+        f = self.shaping
 
-        def fun(x, rows):
-            s1, g1 = v1.signed_distance_and_gradient(x)
-            s2, g2 = v2.signed_distance_and_gradient(x)
+        tau = self.settings.fw_smoothing
+
+        def fun(x, rows, tau=tau):
+            s1, g1 = v1.signed_distance_and_gradient(x, smooth_inside=tau)
+            s2, g2 = v2.signed_distance_and_gradient(x, smooth_inside=tau)
             w1, w2 = (1 - a) * f.derivative(s1), a * f.derivative(s2)
             return (1 - a) * f.value(s1) + a * f.value(s2), w1[:, None] * g1 + w2[:, None] * g2
 
-        x, val, grad_x, _, _, _ = frank_wolfe_min(
+        x, _, grad_x, _, _, _ = frank_wolfe_min(
             fun, verts[t_idx, p_idx], gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter
         )
+        # The value is the EXACT interpolated SDF at the minimiser found on the smoothed function
+        # (an upper bound of the exact minimum, within about fw_smoothing of it); the gradient is
+        # the smoothed one, which is consistent across neighbouring waypoints.
+        val, _ = fun(x, None, 0.0)
         thr = f.threshold(d_hat)
         keep = val <= f.threshold(reach)
         t_idx, p_idx, x, val, grad_x = t_idx[keep], p_idx[keep], x[keep], val[keep], grad_x[keep]
@@ -311,3 +327,22 @@ class CollisionModel:
         out = np.full(np.atleast_2d(Q).shape[0], np.inf)
         np.minimum.at(out, c.waypoint, c.value - c.threshold)
         return out
+
+
+def front_alpha(parent: ConvexObject, leaf: ConvexObject, shaping: Shaping, tau) -> np.ndarray:
+    """Alpha at which the interpolated leaf's front has advanced a fraction ``tau`` of the leaf.
+
+    Along the leaf, at distance u beyond its parent and depth w inside the leaf, the zero level of
+    eq. (2) lies where ``(1 - alpha) f(u) + alpha f(-w) = 0``, i.e. ``alpha = f(u) / (f(u) - f(-w))``.
+    The front therefore moves like log(alpha / (1 - alpha)) for the exponential shaping (and like
+    alpha / (1 - alpha) for the linear one): uniform steps in alpha leave almost all the growth to
+    the last few percent. Uniform steps in ``tau = u / L`` (L: how far the leaf reaches beyond its
+    parent; w: the leaf's depth at its centroid) move the front evenly. tau = 1 gives alpha = 1.
+    """
+    tau = np.clip(np.asarray(tau, dtype=float), 0.0, 1.0)
+    L = float(max(parent.signed_distance(leaf.vertices).max(), 1e-9))
+    w = float(max(-leaf.signed_distance(leaf.centroid[None])[0], 1e-6))
+    fu = np.asarray(shaping.value(tau * L), dtype=float)
+    fw = float(shaping.value(np.array(-w)))
+    alpha = fu / (fu - fw)
+    return np.where(tau >= 1.0, 1.0, alpha)

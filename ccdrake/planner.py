@@ -24,7 +24,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ccdrake.collision import CollisionModel, CollisionSettings
+from ccdrake.collision import CollisionModel, CollisionSettings, front_alpha
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.decompose import DecompositionSettings, decompose_scene
 from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping
@@ -45,6 +45,9 @@ class PlanSettings:
     safe_distance : d_hat in m; None takes the scene's [None].
     interpolation : collision constraint interpolation; False is the paper's ablation [True].
     alpha_step : the paper's fixed increment of alpha [0.25].
+    alpha_schedule : "front" steps a parameter tau in [0, 1] uniformly and maps it per leaf to
+        the alpha at which the leaf's front has grown a fraction tau (`collision.front_alpha`);
+        "uniform" steps alpha itself, as the paper does [front].
     adaptive_alpha : grow the step after successes, shrink and retry after failures [True].
     min_alpha_step : smallest step before a leaf set is declared failed [1/64].
     shaping : "exponential" (eq. 6) or "linear" [exponential].
@@ -69,6 +72,7 @@ class PlanSettings:
     safe_distance: float | None = None
     interpolation: bool = True
     alpha_step: float = 0.25
+    alpha_schedule: str = "front"
     adaptive_alpha: bool = True
     min_alpha_step: float = 1.0 / 64
     shaping: str = "exponential"
@@ -98,6 +102,8 @@ class PlanSettings:
         need(self.safe_distance is None or self.safe_distance >= 0, "safe_distance", self.safe_distance, ">= 0 m")
         need(0 < self.alpha_step <= 1, "alpha_step", self.alpha_step, "in (0, 1]")
         need(0 < self.min_alpha_step <= self.alpha_step, "min_alpha_step", self.min_alpha_step, "in (0, alpha_step]")
+        need(self.alpha_schedule in ("front", "uniform"), "alpha_schedule", self.alpha_schedule,
+             "'front' or 'uniform'")
         need(self.shaping in ("exponential", "linear"), "shaping", self.shaping, "'exponential' or 'linear'")
         need(self.eta > 0, "eta", self.eta, "> 0 (1/m)")
         need(self.max_leaf_set_size is None or self.max_leaf_set_size >= 1, "max_leaf_set_size",
@@ -303,7 +309,12 @@ class _Planner:
             if self.elapsed() > s.time_limit:
                 return X, False
             a_next = min(alpha + step, 1.0)
-            X_new, ok = self._stage(problem, X, "interpolate", k, a_next, env, interp)
+            if s.alpha_schedule == "front":
+                col = problem.collision
+                alphas = [float(front_alpha(col.objects[p], col.objects[j], col.shaping, a_next)) for p, j in interp]
+            else:
+                alphas = a_next
+            X_new, ok = self._stage(problem, X, "interpolate", k, alphas, env, interp, tau=a_next)
             if ok:
                 X, alpha = X_new, a_next
                 if s.adaptive_alpha:
@@ -314,8 +325,11 @@ class _Planner:
                 X, alpha, ok_all = X_new, a_next, False  # keep going; the final stage decides
         return X, ok_all
 
-    def _stage(self, problem, X, kind, k, alpha, fixed, interp, force=False):
-        """One subproblem: set the environment in place, refine the path by SQP."""
+    def _stage(self, problem, X, kind, k, alpha, fixed, interp, force=False, tau=None):
+        """One subproblem: set the environment in place, refine the path by SQP.
+
+        ``alpha``: one value or one per interpolated pair; ``tau``: the schedule parameter.
+        """
         t = time.perf_counter()
         col = problem.collision
         col.set_environment(fixed, interp, alpha)
@@ -340,13 +354,15 @@ class _Planner:
             self.collision_time += res.timings.get("constraints", 0.0)
             self.qp_time += res.timings.get("qp", 0.0)
         X = nlp.full(x)
-        rec = StageRecord(kind, k, float(alpha), len(fixed), [list(p) for p in interp], status, int(it),
-                          time.perf_counter() - t, viol, float(cost), skipped, X.tolist())
+        a_rec = float(tau if tau is not None else np.max(alpha))
+        rec = StageRecord(kind, k, a_rec, len(fixed), [list(p) for p in interp], status, int(it),
+                          time.perf_counter() - t, viol, float(cost), skipped, X.tolist(),
+                          alphas=np.atleast_1d(np.asarray(alpha, dtype=float)).tolist())
         self.stages.append(rec)
         self.clock.add(f"stage_{kind}", rec.time)
         log.info("stage %s k=%s alpha=%.3f: %s in %d it, %.3f s, violation %.2e",
-                 kind, k, alpha, status, it, rec.time, viol)
+                 kind, k, a_rec, status, it, rec.time, viol)
         if self.progress is not None:
-            self.progress({"kind": kind, "leaf_set": k, "alpha": alpha, "status": status, "time": rec.time,
+            self.progress({"kind": kind, "leaf_set": k, "alpha": a_rec, "status": status, "time": rec.time,
                            "iterations": it, "violation": viol, "elapsed": self.elapsed(), "skipped": skipped})
         return X, ok

@@ -36,6 +36,8 @@ class StageRecord:
 
     kind : "initial" (V_init), "interpolate" (leaf set k at alpha), "final" (all fixed),
         "refine" (re-solve after densifying the path). leaf_set : k (0-based) or None.
+    alpha : the schedule parameter (alpha itself for the uniform schedule, tau for the front
+        schedule); alphas : the alpha of each interpolated pair.
     path : the path after this stage, (T, n), kept so viewers can replay the continuation.
     """
 
@@ -51,6 +53,7 @@ class StageRecord:
     cost: float
     skipped: bool = False
     path: list | None = None
+    alphas: list | None = None
 
 
 def _jsonable(x):

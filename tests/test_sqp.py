@@ -229,10 +229,12 @@ def test_point_path_backends_agree_and_admm_is_banded():
     assert costs["osqp"] == pytest.approx(costs["clarabel"], rel=1e-3)
 
 
-def test_slack_order_last_gives_same_path():
+@pytest.mark.parametrize("kw", [{"slack_order": "last"}, {"elastic": "all"},
+                                {"elastic": "all", "slack_order": "last"}])
+def test_qp_layout_options_give_same_path(kw):
     m1, m2 = PointPath(), PointPath()
     r1 = mut.SqpSolver().solve_model(m1, m1.x0())
-    r2 = mut.SqpSolver(mut.SQPSettings(slack_order="last")).solve_model(m2, m2.x0())
+    r2 = mut.SqpSolver(mut.SQPSettings(**kw)).solve_model(m2, m2.x0())
     assert r1.success and r2.success
     assert r1.cost == pytest.approx(r2.cost, rel=1e-4)
 
@@ -386,6 +388,7 @@ def test_bad_x0_raises():
     ({"step_tol": -1.0}, "step_tol must be a finite number >= 0"),
     ({"admm": {"rho": 1.0}}, "admm must be an ADMMSettings"),
     ({"slack_order": "middle"}, "slack_order must be one of"),
+    ({"elastic": "some"}, "elastic must be one of"),
     ({"dump_qps_to": 3}, "dump_qps_to must be None or a folder path"),
 ])
 def test_settings_errors(kw, match):
@@ -480,6 +483,9 @@ def test_dump_qps_to_writes_loadable_npz(tmp_path):
     files = sorted((tmp_path / "qps").glob("*.npz"))
     assert len(files) == res.iterations == 4
     pb = QPProblem.load(files[0])
-    R = res.history[0]["n_rows"]
-    assert pb.m == R + model.n + R  # rows, trust box, slacks (one per inequality row)
-    assert pb.n == model.n + R
+    c, _, lo, _ = model.constraints(model.x0())
+    R, ns = c.size, int(np.sum(c < lo))  # slacks only on rows violated at x0 (the default)
+    assert res.history[0]["n_rows"] == R and ns > 0
+    assert pb.m == R + model.n + ns  # rows, trust box, slacks >= 0
+    assert pb.n == model.n + ns
+    assert np.sum(pb.q == 10.0) == ns  # the slack cost is the initial penalty

@@ -207,17 +207,23 @@ class ConvexObject:
         """
         return self.signed_distance_and_gradient(x)[1]
 
-    def signed_distance_and_gradient(self, x) -> tuple[np.ndarray, np.ndarray]:
-        """SDF values (N,) and gradients (N, 3) in one pass (blocks of points stay in cache)."""
+    def signed_distance_and_gradient(self, x, *, smooth_inside: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """SDF values (N,) and gradients (N, 3) in one pass (blocks of points stay in cache).
+
+        ``smooth_inside`` (m, default 0 = exact): inside the polytope, replace the max over face
+        planes by its log-sum-exp ``tau log sum exp(h_i / tau)``, which is smooth across the
+        medial axis, exceeds the max by at most ``tau log(planes)``, and equals it up to
+        exponentially small terms near a face. Used only to steer Frank-Wolfe past the kinks.
+        """
         xc = as_points(x) - self._center
         n = xc.shape[0]
         sdf = np.empty(n)
         grad = np.empty((n, 3))
         for s in range(0, n, _CHUNK):
-            sdf[s : s + _CHUNK], grad[s : s + _CHUNK] = self._sdf_block(xc[s : s + _CHUNK])
+            sdf[s : s + _CHUNK], grad[s : s + _CHUNK] = self._sdf_block(xc[s : s + _CHUNK], smooth_inside)
         return sdf, grad
 
-    def _sdf_block(self, xc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _sdf_block(self, xc: np.ndarray, tau: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
         normals, off = self.normals, self._offsets_c
         h = xc @ normals.T
         h -= off
@@ -226,6 +232,13 @@ class ConvexObject:
         sdf = h[rows, imax]
         grad = normals[imax]
         out = np.flatnonzero(sdf > 0.0)
+        if tau > 0.0:
+            ins = np.flatnonzero(sdf <= 0.0)
+            if ins.size:
+                e = np.exp((h[ins] - sdf[ins, None]) / tau)
+                tot = e.sum(axis=1)
+                sdf[ins] = sdf[ins] + tau * np.log(tot)
+                grad[ins] = (e @ normals) / tot[:, None]
         if out.size == 0:
             return sdf, grad
         # Pass 1: face Voronoi regions. The projection onto the maximising plane lies in P.

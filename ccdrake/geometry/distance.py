@@ -254,31 +254,37 @@ def _line_closest(p0, p1, q0, q1):
 
 
 def frank_wolfe_min(
-    fun: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
+    fun: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
     va: np.ndarray,
     *,
     x0_weights: np.ndarray | None = None,
     gap_tol: float = 1e-6,
     max_iter: int = 40,
-    line_steps: int = 4,
+    grid: tuple[float, ...] = tuple(0.4 ** np.arange(10)),
 ):
     """Minimise a convex ``fun`` over conv(va[m]) for every m by pairwise Frank-Wolfe.
 
-    fun : maps points (M', 3) to values (M',) and gradients (M', 3); it receives the rows of the
-        pairs still running, so it must accept a row subset: it is called as fun(x, rows).
+    fun : called as ``fun(x, rows)`` with points (M', 3) of the pairs ``rows`` (indices into
+        the M pairs) still running; returns values (M',) and gradients (M', 3).
     va : (M, K, 3) vertices. x0_weights : (M, K) starting convex weights (default: the vertex
-        with the lowest value among the support points towards decreasing ``fun``).
+        minimising the linearisation at the centroid).
+
+    Each iteration moves weight from the worst active vertex (away vertex) to the best vertex
+    (Frank-Wolfe vertex). The step is the best of a geometric grid of step lengths (1 down to
+    2.6e-4 of the longest step), evaluated in one batched call: robust where the SDF has kinks
+    (inside an object) and where the exponential shaping curves steeply; if no
+    grid step decreases the value, the classic Frank-Wolfe direction towards the best vertex is
+    tried the same way, and a pair that neither improves stops. The duality gap
+    ``grad . (x - s)`` bounds ``value - min`` where ``fun`` is differentiable.
     Returns (x (M, 3), value (M,), grad (M, 3), weights (M, K), gap (M,), iterations (M,)).
-    Pairwise steps move weight from the worst active vertex to the best one, so the iterate is
-    always a convex combination with few active vertices and converges linearly on polytopes in
-    practice; the gap is a certified bound on the suboptimality of ``value``.
     """
     m, k, _ = va.shape
     rows = np.arange(m)
+    gs = np.asarray(grid, dtype=float)
+    ng = gs.size
     if x0_weights is None:
         lam = np.zeros((m, k))
-        x_c = va.mean(axis=1)
-        _, g_c = fun(x_c, rows)
+        _, g_c = fun(va.mean(axis=1), rows)
         lam[rows, np.argmin(np.einsum("mkj,mj->mk", va, g_c), axis=1)] = 1.0
     else:
         lam = np.array(x0_weights, dtype=float)
@@ -287,56 +293,52 @@ def frank_wolfe_min(
     gap = np.full(m, np.inf)
     iters = np.zeros(m, dtype=np.int64)
     active = np.ones(m, dtype=bool)
+
+    def best_on_grid(act, x_act, d, gmax):
+        """Best step of gamma = gmax * grid along d, batched: (gamma, value, grad)."""
+        pts = x_act[:, None, :] + (gmax[:, None] * gs[None, :])[..., None] * d[:, None, :]
+        v, g = fun(pts.reshape(-1, 3), np.repeat(act, ng))
+        v = v.reshape(-1, ng)
+        j = np.argmin(v, axis=1)
+        r = np.arange(act.size)
+        return gmax * gs[j], v[r, j], g.reshape(-1, ng, 3)[r, j]
+
     for _ in range(max_iter):
         act = np.flatnonzero(active)
         if act.size == 0:
             break
         s_dot = np.einsum("mkj,mj->mk", va[act], grad[act])
         s = np.argmin(s_dot, axis=1)
-        x_dot = np.einsum("mj,mj->m", x[act], grad[act])
-        gap[act] = x_dot - s_dot[np.arange(act.size), s]
+        r = np.arange(act.size)
+        gap[act] = np.einsum("mj,mj->m", x[act], grad[act]) - s_dot[r, s]
         done = gap[act] <= gap_tol
         active[act[done]] = False
-        act, s, s_dot = act[~done], s[~done], s_dot[~done]
+        keep = ~done
+        act, s, s_dot, r = act[keep], s[keep], s_dot[keep], np.arange(int(keep.sum()))
         if act.size == 0:
             break
         iters[act] += 1
-        r = np.arange(act.size)
-        away_dot = np.where(lam[act] > 0, s_dot, -np.inf)
-        a = np.argmax(away_dot, axis=1)
-        gmax = lam[act, a]
+        a = np.argmax(np.where(lam[act] > 0, s_dot, -np.inf), axis=1)
         d = va[act, s] - va[act, a]
-        phi0 = s_dot[r, s] - away_dot[r, a]  # directional derivative at 0 (< 0)
-        # Secant / regula falsi on the directional derivative over [0, gmax].
-        lo, hi = np.zeros(act.size), gmax.copy()
-        dlo, xhi = phi0, x[act] + gmax[:, None] * d
-        vhi, ghi = fun(xhi, act)
-        dhi = np.einsum("mj,mj->m", ghi, d)
-        gamma = gmax.copy()
-        best_v, best_g = vhi, ghi
-        inner = dhi > 0
-        for _ls in range(line_steps):
-            if not np.any(inner):
-                break
-            ii = np.flatnonzero(inner)
-            t = lo[ii] - dlo[ii] * (hi[ii] - lo[ii]) / (dhi[ii] - dlo[ii])
-            t = np.clip(t, lo[ii] + 1e-3 * (hi[ii] - lo[ii]), hi[ii] - 1e-3 * (hi[ii] - lo[ii]))
-            vt, gt = fun(x[act[ii]] + t[:, None] * d[ii], act[ii])
-            dt = np.einsum("mj,mj->m", gt, d[ii])
-            neg = dt <= 0
-            lo[ii[neg]], dlo[ii[neg]] = t[neg], dt[neg]
-            hi[ii[~neg]], dhi[ii[~neg]] = t[~neg], dt[~neg]
-            gamma[ii] = t
-            best_v[ii], best_g[ii] = vt, gt
-        # Keep the step only where it does not increase the value (convexity makes this rare).
-        better = best_v <= val[act]
-        gamma = np.where(better, gamma, 0.0)
-        upd = act[better]
-        lam[act, s] += gamma
-        lam[act, a] -= gamma
-        lam[act] = np.clip(lam[act], 0.0, None)
+        gamma, v_new, g_new = best_on_grid(act, x[act], d, lam[act, a])
+        improved = v_new < val[act]
+        lam[act[improved], s[improved]] += gamma[improved]
+        lam[act[improved], a[improved]] -= gamma[improved]
+        # Where the pairwise step failed, try the classic step towards the FW vertex.
+        fb = np.flatnonzero(~improved)
+        if fb.size:
+            af = act[fb]
+            d2 = va[af, s[fb]] - x[af]
+            gamma2, v2, g2 = best_on_grid(af, x[af], d2, np.ones(fb.size))
+            ok2 = v2 < val[af]
+            lam[af[ok2]] *= (1.0 - gamma2[ok2])[:, None]
+            lam[af[ok2], s[fb][ok2]] += gamma2[ok2]
+            v_new[fb[ok2]], g_new[fb[ok2]] = v2[ok2], g2[ok2]
+            improved[fb[ok2]] = True
+            active[af[~ok2]] = False
+        upd = act[improved]
+        lam[upd] = np.clip(lam[upd], 0.0, None)
+        lam[upd] /= lam[upd].sum(axis=1, keepdims=True)
         x[upd] = np.einsum("mk,mkj->mj", lam[upd], va[upd])
-        val[upd], grad[upd] = best_v[better], best_g[better]
-        stuck = act[~better]
-        active[stuck] = False
+        val[upd], grad[upd] = v_new[improved], g_new[improved]
     return x, val, grad, lam, gap, iters

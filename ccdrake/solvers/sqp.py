@@ -37,8 +37,7 @@ QP backends and the banded structure
 ------------------------------------
 ``qp_solver="admm"`` uses :class:`ccdrake.solvers.admm.AdmmWorkspace`: re-solves at the same x
 only update the bound vectors (no refactorisation) and continue from the previous iterate;
-a new linearisation starts from ``dx = 0``, slacks at the current violation and zero duals,
-with the step size rho carried over from the previous QP. The QP variables are ordered so
+a new linearisation starts from ``dx = 0``, slacks at the current violation and zero duals. The QP variables are ordered so
 that each slack sits right after the last variable its row touches ("interleaved"): for the
 path problem (waypoint-major variables, each collision row on one waypoint, smoothness
 coupling neighbours) ``K = P + sigma I + A'RA`` stays banded and the ADMM uses its banded
@@ -100,6 +99,7 @@ QP_SOLVERS = ("admm", "osqp", "clarabel")
 """Names accepted by `SQPSettings.qp_solver`."""
 
 _SLACK_ORDERS = ("interleaved", "last")
+_ELASTIC = ("violated", "all")
 _HIT = 0.99  # a step with |dx|_inf >= _HIT * r "reached" the trust region
 
 
@@ -209,6 +209,11 @@ class SQPSettings:
     """Placement of the slack variables among the QP variables: "interleaved" (each right
     after the last variable its row touches, keeps the KKT matrix banded) or "last" (all after
     dx). Default "interleaved"."""
+    elastic: str = "violated"
+    """Which rows get elastic slacks: "violated" (only the side of a row violated at x; rows
+    met at x stay hard, which keeps the QP feasible since dx = 0 meets them, and leaves the
+    QP without slacks near convergence, much easier for ADMM) or "all" (every finite side,
+    TrajOpt's hinge on every row). Default "violated"."""
     verbose: bool = False
     """Log one line per trial at INFO level (otherwise DEBUG). Default False."""
     dump_qps_to: str | os.PathLike | None = None
@@ -254,6 +259,7 @@ class SQPSettings:
                 f"SQPSettings.qp_solver must be one of {list(QP_SOLVERS)}; got {self.qp_solver!r}")
         need(isinstance(self.admm, ADMMSettings), "admm", "an ADMMSettings")
         need(self.slack_order in _SLACK_ORDERS, "slack_order", f"one of {list(_SLACK_ORDERS)}")
+        need(self.elastic in _ELASTIC, "elastic", f"one of {list(_ELASTIC)}")
         need(isinstance(self.verbose, (bool, np.bool_)), "verbose", "a bool")
         need(self.dump_qps_to is None or isinstance(self.dump_qps_to, (str, os.PathLike)),
              "dump_qps_to", "None or a folder path")
@@ -440,12 +446,16 @@ class _Linearization:
     trials at the same iterate.
     """
 
-    def __init__(self, pt: _Point, slack_order: str) -> None:
+    def __init__(self, pt: _Point, slack_order: str, elastic: str) -> None:
         n = pt.x.size
         J = pt.J
         R = J.shape[0]
-        rows_lo = np.flatnonzero(np.isfinite(pt.lo))
-        rows_hi = np.flatnonzero(np.isfinite(pt.hi))
+        if elastic == "all":
+            rows_lo = np.flatnonzero(np.isfinite(pt.lo))
+            rows_hi = np.flatnonzero(np.isfinite(pt.hi))
+        else:  # only the side violated at x; rows met at x are hard (dx = 0 satisfies them)
+            rows_lo = np.flatnonzero(pt.c < pt.lo)
+            rows_hi = np.flatnonzero(pt.c > pt.hi)
         nlo, nhi = rows_lo.size, rows_hi.size
         ns = nlo + nhi
         N = n + ns
@@ -510,14 +520,16 @@ class _QPOutcome:
 
 
 class _AdmmBackend:
-    """ADMM through a kept `AdmmWorkspace` (vector updates on re-solves, rho carried over)."""
+    """ADMM through a kept `AdmmWorkspace` (vector updates and the previous iterate on
+    re-solves at the same x; a fresh workspace at the initial rho for a new linearisation,
+    which took 2.6x fewer ADMM iterations than carrying the adapted rho over, on the
+    n = 224 benchmark)."""
 
     _FAILED = (QPStatus.NON_CONVEX, QPStatus.PRIMAL_INFEASIBLE, QPStatus.DUAL_INFEASIBLE)
 
     def __init__(self, settings: ADMMSettings) -> None:
         self.settings = settings
         self.ws: AdmmWorkspace | None = None
-        self.rho = settings.rho
 
     def solve(self, problem: QPProblem, start: np.ndarray, same_matrices: bool) -> _QPOutcome:
         t0 = time.perf_counter()
@@ -525,10 +537,7 @@ class _AdmmBackend:
             if same_matrices and self.ws is not None and self.ws.problem.A.shape == problem.A.shape:
                 self.ws.update(q=problem.q, l=problem.l, u=problem.u)
             else:
-                st = self.settings
-                if self.rho != st.rho:
-                    st = dataclasses.replace(st, rho=self.rho)
-                self.ws = AdmmWorkspace(problem, st)
+                self.ws = AdmmWorkspace(problem, self.settings)
                 self.ws.warm_start(start, None)
         except _NotPositiveDefinite as exc:
             self.ws = None
@@ -536,7 +545,6 @@ class _AdmmBackend:
             return _QPOutcome(None, QPStatus.NON_CONVEX.value, True, 0,
                               time.perf_counter() - t0)
         res = self.ws.solve()
-        self.rho = float(res.rho) if np.isfinite(res.rho) else self.settings.rho
         failed = res.status in self._FAILED
         return _QPOutcome(None if failed else res.x, res.status.value, failed, res.iterations,
                           time.perf_counter() - t0, res.linear_solver)
@@ -607,8 +615,7 @@ class SqpSolver(SolverInterface):
     ``MathematicalProgramResult`` built as `AdmmSolver` does (a carrier LP result holding our x
     and cost: its solver id and details stay CLP's); our `SqpResult` is `last_details`.
     Options set for ``SqpSolver.id()`` in ``solver_options`` override settings fields
-    (``"admm.<field>"`` for the nested ADMM settings). The ADMM step size is carried from
-    one solve to the next of the same solver object (continuation warm start).
+    (``"admm.<field>"`` for the nested ADMM settings).
     """
 
     def __init__(self, settings: SQPSettings | None = None,
@@ -737,7 +744,7 @@ class SqpSolver(SolverInterface):
                 break
             tb = time.perf_counter()
             if lin is None:
-                lin = _Linearization(pt, s.slack_order)
+                lin = _Linearization(pt, s.slack_order, s.elastic)
                 same = False
             box_lo = np.maximum(lower - x, -r)
             box_hi = np.minimum(upper - x, r)
