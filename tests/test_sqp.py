@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -21,7 +19,6 @@ import ccdrake.solvers.sqp as mut
 from ccdrake.errors import ProblemError, SettingsError, SolverNotFound
 from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.qp import QPProblem
-
 
 # --------------------------------------------------------------------------------------------
 # Problems.
@@ -165,14 +162,30 @@ def test_program_nlp_bounds_and_rows():
     assert np.linalg.eigvalsh(hess.toarray()).min() >= -1e-12
 
 
+def test_nonconvex_quadratic_cost_uses_psd_part():
+    prog = MathematicalProgram()
+    x = prog.NewContinuousVariables(2, "x")
+    prog.AddQuadraticCost(np.diag([-2.0, 2.0]), np.zeros(2), x)  # -x0^2 + x1^2
+    prog.AddBoundingBoxConstraint([-1.0, -1.0], [2.0, 1.0], x)
+    model = mut.ProgramNlp(prog)
+    val, grad, hess = model.cost(np.array([0.5, 0.5]))
+    assert val == pytest.approx(0.0)
+    np.testing.assert_allclose(grad, [-1.0, 1.0])
+    np.testing.assert_allclose(hess.toarray(), np.diag([0.0, 2.0]))
+    _, det = mut.solve_program(prog, np.array([0.5, 0.5]), mut.SQPSettings(trust_radius=0.5))
+    assert det.success
+    np.testing.assert_allclose(det.x, [2.0, 0.0], atol=1e-6)
+    assert det.cost == pytest.approx(-4.0)
+
+
 def test_nonconvex_disc_matches_snopt():
-    prog, x = disc_program()
+    prog, _x = disc_program()
     x0 = np.array([0.3, 0.05])
     xr, fr = reference_solve(prog, x0)
     # The QP model ignores constraint curvature (as TrajOpt): convergence along the circle is
     # linear, so a tight merit tolerance is needed for x to match to 1e-4.
     settings = mut.SQPSettings(trust_radius=0.5, cost_rtol=1e-10, step_tol=1e-9)
-    out, det = mut.solve_program(prog, x0, settings)
+    _out, det = mut.solve_program(prog, x0, settings)
     assert det.status is mut.SqpStatus.CONVERGED, det.message
     np.testing.assert_allclose(det.x, xr, atol=1e-4)
     assert det.cost == pytest.approx(fr, abs=1e-6)
@@ -180,12 +193,12 @@ def test_nonconvex_disc_matches_snopt():
 
 
 def test_hs071_generic_cost_bfgs_matches_reference():
-    prog, x = hs071_program()
+    prog, _x = hs071_program()
     x0 = np.array([1.0, 5.0, 5.0, 1.0])
     xr, fr = reference_solve(prog, x0)
     assert fr == pytest.approx(17.0140173, abs=1e-5)
     settings = mut.SQPSettings(trust_radius=0.5, max_iter=300, cost_rtol=1e-9, step_tol=1e-8)
-    out, det = mut.solve_program(prog, x0, settings)
+    _out, det = mut.solve_program(prog, x0, settings)
     # Sliding along the sphere sum x^2 = 40 with a first-order constraint model ends, at about
     # 1e-7 relative merit accuracy, in a trust region collapse at a feasible point.
     assert det.status in (mut.SqpStatus.CONVERGED, mut.SqpStatus.TRUST_REGION_COLLAPSED)
@@ -397,7 +410,8 @@ def test_settings_errors(kw, match):
 
 
 def test_unknown_qp_solver():
-    with pytest.raises(SolverNotFound, match=r"one of \['admm', 'osqp', 'clarabel'\]; got 'gurobi'"):
+    known = r"one of \['admm', 'osqp', 'clarabel'\]; got 'gurobi'"
+    with pytest.raises(SolverNotFound, match=known):
         mut.SQPSettings(qp_solver="gurobi")
 
 

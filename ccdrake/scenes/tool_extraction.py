@@ -4,11 +4,15 @@ The paper's Section V.B scene (Fig. 1): the Franka Panda starts holding a long f
 far end sits deep in a slot only a few millimetres wider than the bar, and must bring it out.
 Here the slot is the gap between two upright boards (dividers) of a small rack standing on a
 table, like a knife block or a file organizer; the hand holds the bar from above and the goal
-holds it ``retreat`` above the rack. ``load("tool-extraction", seed=k)`` builds seed ``k``; the
-paper uses 30 environments with "slight randomness" (seeds 0..29).
+holds it ``retreat`` above the rack and ``shift`` to the side. ``load("tool-extraction",
+seed=k)`` builds seed ``k``; the paper uses 30 environments with "slight randomness" (seeds
+0..29).
 
 Layout, in the rack frame S (origin on the table top below the middle of the tool slot, x across
-the slot, the thin direction; z up; S is the world frame moved and turned about z by the seed):
+the slot, the thin direction; z up). S is turned a quarter turn plus a small random yaw about the
+world z axis, so the slot's thin direction is roughly the world y axis: a joint-space straight
+line from start to goal turns joint 1 at once and drives the bar into a divider, while the
+feasible motion lifts the bar straight out first.
 
 - ``table``: the table top (world frame, top face at z = 0).
 - ``rack_base``: a plate lying on the table.
@@ -23,8 +27,9 @@ and the four dividers as one leaf set and keeps only ``rack_base`` in V_init.
 Per seed a ``numpy.random.Generator`` draws the total clearance of the bar in the slot, the
 divider thickness and height, how deep the bar is inserted, where along the slot it sits, and the
 rack's position and yaw (`sample_layout`). Start and goal come from Drake inverse kinematics
-(`solve_hand_ik`): the start centres the bar in the slot (seeded from the fixed posture
-`NOMINAL_Q`), the goal lifts it out (seeded from the start, so the two stay close in joint space).
+(`track_hand_ik`, `solve_hand_ik`): the start centres the bar in the slot, tracked from the
+fixed posture `NOMINAL_Q`; the goal lifts it out, tracked from the start, so the two stay close
+in joint space on one branch of the redundant arm.
 The IK results are cached per seed and parameter set.
 """
 
@@ -51,7 +56,8 @@ FINGERS = ("panda_leftfinger", "panda_rightfinger")
 #: IK results are deterministic.
 NOMINAL_Q = (0.0, -0.785, 0.0, -2.356, 0.0, 1.571, -0.785)
 #: R_SH, the hand's orientation in the rack frame: hand z straight down into the slot, hand x
-#: across the slot (the tool's thin direction), as in the ready pose.
+#: across the slot (the tool's thin direction); NOMINAL_Q's q7 = -pi/4 gives this orientation
+#: for a rack turned a quarter turn.
 R_SH = np.diag([1.0, -1.0, -1.0])
 
 _RANGES = (
@@ -297,7 +303,7 @@ def hand_targets(layout: RackLayout, params: ToolExtractionParams | None = None)
 
     At the start the bar hangs straight down, centred across the slot, its far end
     ``insertion`` below the dividers' top. The goal raises the hand until that end is
-    ``retreat`` above the dividers and moves it ``approach`` horizontally toward the robot.
+    ``retreat`` above the dividers and moves it ``shift`` horizontally across the slot.
     """
     p = _check_params(params)
     far_end = p.grip_offset + p.tool_length  # hand-frame z of the bar's far end
@@ -319,22 +325,25 @@ def _ik_plant():
     return build_franka(None).plant
 
 
-#: IK constraint points on the hand (hand frame, m): the origin plus one point along hand z and
-#: one along hand x pin the full pose with well-conditioned position constraints (an angle
-#: bound would have a vanishing gradient at its optimum).
+#: IK constraints: points of the hand (hand frame, m) and which of their coordinates in the
+#: TARGET hand frame are pinned to the target's. The origin (3), a point on the z axis (its x, y)
+#: and a point on the x axis (its y) are six independent equations fixing the pose: three fully
+#: pinned points would be nine equations of rank six, which SNOPT handles badly, and an angle
+#: bound has a vanishing gradient at its optimum.
 _IK_POINTS = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.3], [0.1, 0.0, 0.0]])
-_IK_TOL = 0.0  # m: the points are pinned exactly (equality constraints)
+_IK_PINNED = np.array([[True, True, True], [True, True, False], [False, True, False]])
 _LIMIT_MARGIN = 0.02  # rad kept from every joint limit
 
 
 def solve_hand_ik(X_WH, q_seed, *, what: str = "pose") -> np.ndarray:
     """Joint positions (7,) placing ``panda_hand`` at X_WH (4, 4), closest to ``q_seed`` (7,).
 
-    Drake `InverseKinematics` on the bare Panda plant: three points of the hand frame pinned to
-    within ``_IK_TOL``, joint limits shrunk by ``_LIMIT_MARGIN``, cost ``|q - q_seed|^2`` and
+    Drake `InverseKinematics` on the bare Panda plant: the hand pose pinned by six independent
+    point-coordinate equations (``_IK_POINTS``, ``_IK_PINNED``), joint limits shrunk by ``_LIMIT_MARGIN``, cost ``|q - q_seed|^2`` and
     initial guess ``q_seed``, so the answer is deterministic and stays near the seed. Raises
     ProblemError when the solver fails or misses the pose by more than 1e-5 m.
     """
+    from pydrake.math import RigidTransform
     from pydrake.multibody.inverse_kinematics import InverseKinematics
     from pydrake.solvers import IpoptSolver, SnoptSolver
 
@@ -354,9 +363,11 @@ def solve_hand_ik(X_WH, q_seed, *, what: str = "pose") -> np.ndarray:
     upper = np.asarray(plant.GetPositionUpperLimits()) - _LIMIT_MARGIN
     prog.AddBoundingBoxConstraint(lower, upper, q)
     hand, world = plant.GetFrameByName(HAND), plant.world_frame()
+    X_target = RigidTransform(X_WH)
+    for p_H, pinned in zip(_IK_POINTS, _IK_PINNED):
+        bound = np.where(pinned, p_H, np.inf)
+        ik.AddPositionConstraint(hand, p_H, world, X_target, np.where(pinned, p_H, -np.inf), bound)
     targets = _IK_POINTS @ X_WH[:3, :3].T + X_WH[:3, 3]
-    for p_H, p_W in zip(_IK_POINTS, targets):
-        ik.AddPositionConstraint(hand, p_H, world, p_W - _IK_TOL, p_W + _IK_TOL)
     prog.AddQuadraticErrorCost(np.eye(n), q_seed, q)
     prog.SetInitialGuess(q, q_seed)
     snopt = SnoptSolver()
@@ -381,12 +392,47 @@ def solve_hand_ik(X_WH, q_seed, *, what: str = "pose") -> np.ndarray:
     return sol
 
 
+_TRACK_STEP = 0.04  # m of hand travel per IK step when tracking a pose change
+_TRACK_TURN = 0.1  # rad of hand rotation per IK step
+
+
+def track_hand_ik(X_WH, q_from, *, what: str = "pose") -> np.ndarray:
+    """Joint positions (7,) reaching hand pose X_WH continuously from configuration ``q_from``.
+
+    The hand pose is interpolated from its pose at ``q_from`` to X_WH (straight line in
+    position, slerp in rotation) in steps of at most ``_TRACK_STEP`` m and ``_TRACK_TURN`` rad,
+    and `solve_hand_ik` is solved at each step seeded (and regularised) by the previous answer.
+    A single IK from a far-away guess may land on another branch of the redundant arm (a joint
+    flip) or fail; small steps follow one branch, so the answer is near ``q_from`` in joint space.
+    """
+    from scipy.spatial.transform import Rotation, Slerp
+
+    plant = _ik_plant()
+    context = plant.CreateDefaultContext()
+    q = np.asarray(q_from, dtype=float)
+    plant.SetPositions(context, q)
+    X0 = plant.GetFrameByName(HAND).CalcPoseInWorld(context).GetAsMatrix4()
+    X1 = np.asarray(X_WH, dtype=float)
+    rots = Rotation.from_matrix(np.stack([X0[:3, :3], X1[:3, :3]]))
+    turn = float((rots[0].inv() * rots[1]).magnitude())
+    travel = float(np.linalg.norm(X1[:3, 3] - X0[:3, 3]))
+    steps = max(1, math.ceil(max(travel / _TRACK_STEP, turn / _TRACK_TURN)))
+    slerp = Slerp([0.0, 1.0], rots)
+    for k in range(1, steps + 1):
+        s = k / steps
+        X = np.eye(4)
+        X[:3, :3] = X1[:3, :3] if k == steps else slerp(s).as_matrix()
+        X[:3, 3] = (1 - s) * X0[:3, 3] + s * X1[:3, 3]
+        q = solve_hand_ik(X, q, what=f"{what} (step {k} of {steps})")
+    return q
+
+
 @lru_cache(maxsize=64)
 def _configurations(seed: int, params: ToolExtractionParams) -> tuple[tuple, tuple]:
     layout = sample_layout(seed, params)
     X_start, X_goal = hand_targets(layout, params)
-    start = solve_hand_ik(X_start, NOMINAL_Q, what=f"start of seed {seed}")
-    goal = solve_hand_ik(X_goal, start, what=f"goal of seed {seed}")
+    start = track_hand_ik(X_start, NOMINAL_Q, what=f"start of seed {seed}")
+    goal = track_hand_ik(X_goal, start, what=f"goal of seed {seed}")
     log.debug("tool-extraction seed %d: start %s goal %s", seed, start, goal)
     return tuple(start.tolist()), tuple(goal.tolist())
 
@@ -432,4 +478,5 @@ __all__ = [
     "solve_hand_ik",
     "tool_extraction_scene",
     "tool_object",
+    "track_hand_ik",
 ]

@@ -15,14 +15,18 @@ With the cost model ``f + g'dx + 1/2 dx'H dx`` (H PSD) and the constraints linea
                 max(lower - x, -r) <= dx <= min(upper - x, r)  (trust region and bounds)
                 s >= 0
 
-with an elastic slack ``s_lo`` on each row whose lower side is finite and ``s_hi`` on each row
-whose upper side is finite, so the QP is feasible for any linearisation. At its solution
-``mu * sum(s)`` is the l1 violation of the linearised constraints, so the QP minimises the
-model of the exact-penalty merit ::
+with an elastic slack ``s_lo`` / ``s_hi`` on the side of each row that is violated at x
+(``elastic="violated"``, the default; rows met at x stay hard, and dx = 0 meets them) or on
+every finite side (``elastic="all"``, TrajOpt's hinge on every row): either way dx = 0 with
+s = current violation is feasible, so the QP is feasible for any linearisation. At its
+solution ``mu * sum(s)`` is the l1 violation of the linearised constraints, so the QP
+minimises the model of the exact-penalty merit ::
 
     phi(x) = f(x) + mu * sum_i [max(lo_i - c_i(x), 0) + max(c_i(x) - hi_i, 0)].
 
-Step acceptance: ``ratio = (phi(x) - phi(x + dx)) / (phi(x) - model(dx))``. Accept when
+The model Hessian is the cost's only: constraint curvature is ignored (as in TrajOpt), so
+convergence along a curved active constraint is linear. Step acceptance:
+``ratio = (phi(x) - phi(x + dx)) / (phi(x) - model(dx))``. Accept when
 ``ratio >= accept_ratio`` (then grow r if ``ratio >= grow_ratio`` and the step reached the
 trust region), else shrink r and re-solve at the same x (no model evaluation). Variable
 bounds are hard: x0 is clipped into them and every step stays inside.
@@ -36,13 +40,16 @@ this mu) up to ``max_penalty``, beyond which the status is INFEASIBLE.
 QP backends and the banded structure
 ------------------------------------
 ``qp_solver="admm"`` uses :class:`ccdrake.solvers.admm.AdmmWorkspace`: re-solves at the same x
-only update the bound vectors (no refactorisation) and continue from the previous iterate;
-a new linearisation starts from ``dx = 0``, slacks at the current violation and zero duals. The QP variables are ordered so
-that each slack sits right after the last variable its row touches ("interleaved"): for the
-path problem (waypoint-major variables, each collision row on one waypoint, smoothness
-coupling neighbours) ``K = P + sigma I + A'RA`` stays banded and the ADMM uses its banded
-Cholesky. ``"osqp"`` and ``"clarabel"`` build a small MathematicalProgram from the same
-matrices and call Drake's solver (for cross-checks).
+only update the bound vectors (no refactorisation) and continue from the previous iterate; a
+new linearisation starts from ``dx = 0``, slacks at the current violation and zero duals. The
+QP variables are ordered so that each slack sits right after the last variable its row
+touches ("interleaved"): for the path problem (waypoint-major variables, each collision row
+on one waypoint, smoothness coupling neighbours) ``K = P + sigma I + A'RA`` stays banded and
+the ADMM can use its banded Cholesky. Measured on an n = 224, R ~ 300 path QP with slacks on
+every row (N = 560): one x-update took 33 us banded (bandwidth 30) vs 56 us with the slacks
+last (bandwidth 372), and scipy's sparse LU 16 us vs 24 us, so LU is the faster choice at
+this size whatever the order. ``"osqp"`` and ``"clarabel"`` build a small MathematicalProgram
+from the same matrices and call Drake's solver (for cross-checks).
 """
 
 from __future__ import annotations
@@ -52,8 +59,9 @@ import enum
 import logging
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable, Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 import scipy.sparse as sp
@@ -83,9 +91,9 @@ from ccdrake.solvers.admm import (
 from ccdrake.solvers.qp import QPProblem, QPStatus
 
 __all__ = [
+    "QP_SOLVERS",
     "NlpModel",
     "ProgramNlp",
-    "QP_SOLVERS",
     "SQPSettings",
     "SqpResult",
     "SqpSolver",
@@ -664,7 +672,7 @@ class SqpSolver(SolverInterface):
 
     def Solve(self, prog, initial_guess=None, solver_options=None, result=None):
         settings = self.settings_for(solver_options)
-        out, details = self._solve_program(prog, initial_guess, settings, result)
+        out, _details = self._solve_program(prog, initial_guess, settings, result)
         return out if result is None else None
 
     def _solve_program(self, prog, x0, settings, result=None):
@@ -731,7 +739,7 @@ class SqpSolver(SolverInterface):
         status: SqpStatus | None = None
         message = ""
         lin: _Linearization | None = None
-        same = False  # QP matrices unchanged since the previous solve (a retry at the same x)
+        same = False  # QP matrices unchanged since the previous QP (a retry at the same x)
         linear_solver = ""
         if crossed.size:
             i = int(crossed[0])
@@ -822,17 +830,16 @@ class SqpSolver(SolverInterface):
                 else:
                     mu = min(mu * s.penalty_growth, s.max_penalty)
                     r = max(r, s.trust_radius)
-                    same = False
                     entry["event"] = inner_end + "+penalty"
             history.append(entry)
             log("sqp %3d: merit %.6e cost %.6e viol %.2e step %.2e r %.2e mu %.0e ratio %.3f "
                 "qp %s/%d %s", k, entry["merit"], entry["cost"], entry["violation"], step,
                 entry["trust_radius"], entry["penalty"], entry["ratio"], out.status,
                 out.iterations, entry["event"])
-            if callback is not None and status is None:
-                if callback({**entry, "x": x.copy()}):
-                    status = SqpStatus.STOPPED
-                    message = "stopped by the callback"
+            if (callback is not None and status is None
+                    and callback({**entry, "x": x.copy()})):
+                status = SqpStatus.STOPPED
+                message = "stopped by the callback"
         timings["total"] = time.perf_counter() - t_start
         res = SqpResult(x=x, status=status, cost=pt.f, violation=pt.viol_max, iterations=k,
                         n_evals=n_evals, history=history, timings=timings, penalty=mu,

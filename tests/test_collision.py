@@ -1,0 +1,140 @@
+"""Batched collision queries on the Franka: gradients, Drake cross-check near contact, interpolation."""
+
+import numpy as np
+import pytest
+
+from ccdrake.collision import FIXED, INTERPOLATED, SELF, CollisionModel, front_alpha
+from ccdrake.geometry import ExponentialShaping
+from ccdrake.geometry.decompose import box_polytope
+from ccdrake.robots import build_robot
+from ccdrake.scenes.model import Box, Obstacle, Scene
+from ccdrake.validate import Validator
+
+Q_READY = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+
+
+def _pose(p):
+    T = np.eye(4)
+    T[:3, 3] = p
+    return T
+
+
+@pytest.fixture(scope="module")
+def setup():
+    rng = np.random.default_rng(0)
+    obstacles = []
+    for i in range(12):
+        c = rng.uniform([-0.7, -0.7, 0.05], [0.7, 0.7, 1.0])
+        if np.linalg.norm(c[:2]) < 0.25:
+            c[0] += 0.5
+        obstacles.append(Obstacle(f"b{i}", Box(tuple(rng.uniform(0.05, 0.25, 3))), _pose(c)))
+    scene = Scene("franka", Q_READY, Q_READY, tuple(obstacles))
+    robot = build_robot(scene)
+    objects = [box_polytope(o.shape.size, o.pose, name=o.id) for o in obstacles]
+    return scene, robot, objects
+
+
+def _value(cm, q, kind, piece, other, d_hat=0.01):
+    c = cm.query(q[None], d_hat)
+    m = (c.kind == kind) & (c.piece == piece) & (c.other == other)
+    return c.value[m][0] if m.any() else np.nan
+
+
+def test_gradients_match_finite_differences(setup):
+    scene, robot, objects = setup
+    cm = CollisionModel(robot, objects)
+    rng = np.random.default_rng(1)
+    Q = np.clip(Q_READY + rng.normal(size=(16, 7)) * 0.5, robot.lower, robot.upper)
+    c = cm.query(Q, 0.01)
+    assert (c.kind == FIXED).sum() > 10 and np.any(c.value < 0) and np.any(c.value > 0)
+    h = 1e-6
+    errs_sep, errs_pen = [], []
+    for i in range(len(c)):
+        t, p, o, k = c.waypoint[i], c.piece[i], c.other[i], c.kind[i]
+        fd = np.array([(_value(cm, Q[t] + h * e, k, p, o) - _value(cm, Q[t] - h * e, k, p, o)) / (2 * h)
+                       for e in np.eye(7)])
+        if np.all(np.isfinite(fd)):
+            (errs_sep if c.value[i] > 0 else errs_pen).append(np.abs(fd - c.grad[i]).max())
+        if len(errs_sep) + len(errs_pen) >= 40:
+            break
+    assert np.max(errs_sep) < 1e-5
+    # Penetration: exact except at kinks (axis or feature switches, face-face contact).
+    assert np.median(errs_pen) < 1e-5
+
+
+def test_matches_drake_scenegraph_near_contact(setup):
+    scene, robot, objects = setup
+    cm = CollisionModel(robot, objects)
+    val = Validator(scene, robot)
+    rng = np.random.default_rng(2)
+    compared = 0
+    for _ in range(60):
+        q = np.clip(Q_READY + rng.normal(size=7) * 0.6, robot.lower, robot.upper)
+        c = cm.query(q[None], 0.0, margin=0.02)
+        ours = {}
+        for i in np.flatnonzero((c.kind == FIXED) & (c.value > 1e-4)):
+            key = (robot.pieces[c.piece[i]].body, objects[c.other[i]].name)
+            ours[key] = min(ours.get(key, np.inf), c.value[i])
+        for is_self, la, lb, d in val._pairs(q, 0.02):
+            if is_self or d < 1e-4:
+                continue
+            key = (la, lb)
+            if key not in ours:
+                continue
+            if "finger" in la:  # our finger piece is the hull of Drake's four finger boxes
+                assert ours[key] <= d + 1e-9, key
+            else:
+                assert ours[key] == pytest.approx(d, abs=2e-6), key
+                compared += 1
+    assert compared >= 5
+
+
+def test_interpolated_rows_reduce_to_fixed_at_the_ends(setup):
+    scene, robot, objects = setup
+    f = ExponentialShaping(20.0)
+    cm = CollisionModel(robot, objects, shaping=f)
+    rng = np.random.default_rng(3)
+    Q = np.clip(Q_READY + rng.normal(size=(24, 7)) * 0.5, robot.lower, robot.upper)
+    parent, leaf = 0, 1
+    cm.set_environment([leaf], [], 0.0)
+    ref_leaf = cm.query(Q, 0.01)
+    cm.set_environment([], [(parent, leaf)], 1.0)
+    c = cm.query(Q, 0.01)
+    assert not np.any(c.kind == FIXED) and np.any(c.kind == INTERPOLATED)
+    for i in np.flatnonzero((c.kind == INTERPOLATED) & (c.value > 0.0)):
+        m = (ref_leaf.waypoint == c.waypoint[i]) & (ref_leaf.piece == c.piece[i])
+        if m.any() and ref_leaf.value[m][0] > 0:
+            # Frank-Wolfe values are upper bounds of the exact minimum (GJK here), within 0.3 mm.
+            exact = float(f.value(ref_leaf.value[m][0]))
+            assert exact - 1e-9 <= c.value[i] <= exact + 3e-4
+    # Thresholds are shaped: f(d_hat).
+    np.testing.assert_allclose(c.threshold[c.kind == INTERPOLATED], f.threshold(0.01))
+
+
+def test_self_collision_rows_and_environment_in_place(setup):
+    scene, robot, objects = setup
+    cm = CollisionModel(robot, objects)
+    folded = Q_READY.copy()
+    folded[5] = robot.lower[5]
+    folded[3] = robot.upper[3]
+    c = cm.query(np.stack([Q_READY, folded]), 0.01)
+    assert np.any(c.kind == SELF)
+    cm.set_environment([], [], 0.0)
+    c2 = cm.query(np.stack([Q_READY, folded]), 0.01)
+    assert not np.any(c2.kind == FIXED)  # no fixed objects after the in-place update
+
+
+def test_front_alpha_schedule():
+    parent = box_polytope((1.0, 0.1, 0.3), _pose([0.5, 0.05, 0.15]))
+    leaf = box_polytope((0.1, 0.5, 0.3), _pose([0.5, 0.35, 0.15]))
+    f = ExponentialShaping(20.0)
+    tau = np.linspace(0, 1, 9)
+    a = front_alpha(parent, leaf, f, tau)
+    assert a[0] == 0.0 and a[-1] == 1.0 and np.all(np.diff(a) > 0)
+    # The front (zero level along the leaf's axis) advances about evenly in tau.
+    from ccdrake.geometry import interpolated_sdf
+    y = np.linspace(0.1, 0.6, 2001)
+    pts = np.c_[np.full_like(y, 0.5), y, np.full_like(y, 0.15)]
+    fronts = [y[interpolated_sdf(parent, leaf, ai, pts, f)[0] <= 0].max() for ai in a[1:-1]]
+    steps = np.diff(fronts)
+    assert steps.min() > 0.3 * steps.max()
