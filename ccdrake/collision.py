@@ -69,11 +69,13 @@ class CollisionSettings:
 
 @dataclass
 class Contacts:
-    """Constraint rows ``value + grad . dq_t >= threshold`` of one query, R rows.
+    """Constraint rows ``value + grad . dq_a + grad_b . dq_b >= threshold`` of one query, R rows.
 
-    waypoint (R,) int, value (R,), threshold (R,), grad (R, n), kind (R,) int (FIXED,
-    INTERPOLATED, SELF), piece (R,) robot piece index, other (R,) object index (or the second piece
-    for SELF), point (R, 3) witness point on the robot (world), normal (R, 3).
+    waypoint (R,) int a, value (R,), threshold (R,), grad (R, n) with respect to q_a, kind (R,)
+    int (FIXED, INTERPOLATED, SELF), piece (R,) robot piece index, other (R,) object index (or
+    the second piece for SELF), point (R, 3) witness point on the robot (world), normal (R, 3).
+    Segment rows (the swept hull between waypoints a and b = a + 1) also have waypoint_b (R,)
+    (-1 for waypoint rows) and grad_b (R, n) with respect to q_b.
     """
 
     waypoint: np.ndarray
@@ -85,7 +87,15 @@ class Contacts:
     other: np.ndarray
     point: np.ndarray
     normal: np.ndarray
+    waypoint_b: np.ndarray | None = None
+    grad_b: np.ndarray | None = None
     timings: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.waypoint_b is None:
+            self.waypoint_b = np.full(self.waypoint.shape[0], -1, dtype=np.int64)
+        if self.grad_b is None:
+            self.grad_b = np.zeros_like(self.grad)
 
     @property
     def violation(self) -> np.ndarray:
@@ -103,7 +113,13 @@ class Contacts:
             return Contacts(zi, z, z, np.zeros((0, n)), zi, zi, zi, np.zeros((0, 3)), np.zeros((0, 3)))
         return Contacts(*[np.concatenate([getattr(p, f) for p in parts]) for f in
                           ("waypoint", "value", "threshold", "grad", "kind", "piece", "other",
-                           "point", "normal")])
+                           "point", "normal", "waypoint_b", "grad_b")])
+
+    def as_segment(self, n: int) -> Contacts:
+        """Rows measured at midpoints ((q_a + q_{a+1}) / 2) as rows on both neighbours."""
+        return Contacts(self.waypoint, self.value, self.threshold, 0.5 * self.grad, self.kind,
+                        self.piece, self.other, self.point, self.normal, self.waypoint + 1,
+                        0.5 * self.grad)
 
 
 def _pad(vertex_sets: list[np.ndarray]) -> np.ndarray:
@@ -173,50 +189,136 @@ class CollisionModel:
         verts = np.einsum("tpij,pkj->tpki", X[:, :, :3, :3], self.piece_vertices) + X[:, :, None, :3, 3]
         return poses, verts
 
-    def query(self, Q, d_hat: float, *, margin: float | None = None) -> Contacts:
-        """All constraint rows for configurations Q (T, n) with safe distance d_hat (m)."""
+    def query(self, Q, d_hat: float, *, margin: float | None = None, segments: bool = False) -> Contacts:
+        """All constraint rows for configurations Q (T, n) with safe distance d_hat (m).
+
+        With ``segments``, also rows between consecutive waypoints: the swept hull of each piece
+        (the convex hull of its placements at q_t and q_{t+1}, as TrajOpt does) against fixed and
+        interpolated objects, so the path cannot tunnel through a thin object between waypoints.
+        Where a swept hull overlaps a fixed object (GJK gives no depth for it), the row is taken
+        at the midpoint configuration instead; self-collision uses midpoints too.
+        """
         t0 = time.perf_counter()
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
         margin = self.settings.margin if margin is None else float(margin)
         reach = d_hat + margin
         poses, verts = self.place(Q)
-        lo, hi = verts.min(axis=2), verts.max(axis=2)  # (T, P, 3)
-        t_fk = time.perf_counter()
+        tm = {"fk": time.perf_counter() - t0}
+        parts = self._all_rows(Q, poses, verts, d_hat, reach, tm)
+        if segments and Q.shape[0] > 1:
+            parts += self._segment_rows(Q, poses, verts, d_hat, reach, tm)
+        out = Contacts.concatenate([p for p in parts if p is not None], self.robot.n_dof)
+        tm["total"] = time.perf_counter() - t0
+        out.timings = tm
+        return out
+
+    def _all_rows(self, Q, poses, verts, d_hat, reach, tm, self_only=False):
+        """Waypoint rows: fixed objects (eq. 9), interpolated pairs (eq. 10), self-collision."""
         parts = []
-        # Fixed objects (eq. 9).
-        if self.fixed.size:
-            ob = self.object_bounds[self.fixed]
-            near = np.all(
-                (lo[:, :, None, :] <= ob[None, None, :, 1, :] + reach)
-                & (hi[:, :, None, :] >= ob[None, None, :, 0, :] - reach),
-                axis=3,
-            )
-            t_idx, p_idx, o_loc = np.nonzero(near)
-            if t_idx.size:
-                o_idx = self.fixed[o_loc]
-                res = self._polytope_pairs(
-                    verts[t_idx, p_idx], self.object_vertices[o_idx],
-                    [self.robot.pieces[p].shape for p in p_idx], [self.objects[o] for o in o_idx],
-                    poses, t_idx, p_idx,
-                )
-                keep = res[0] <= reach
-                parts.append(self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
-                                        FIXED, np.full(int(keep.sum()), d_hat)))
-        t_fixed = time.perf_counter()
-        # Interpolated objects (eq. 10): Frank-Wolfe per (parent, leaf), vectorized over pairs.
-        for (parent, leaf), a in zip(self.interpolated, self.alphas):
-            parts.append(self._interpolated_rows(Q, poses, verts, lo, hi, parent, leaf, float(a), d_hat, reach))
-        t_interp = time.perf_counter()
-        # Self-collision.
+        lo, hi = verts.min(axis=2), verts.max(axis=2)  # (T, P, 3)
+        t = time.perf_counter()
+        if not self_only:
+            parts.append(self._fixed_rows(Q, poses, verts, lo, hi, d_hat, reach))
+            t1 = time.perf_counter()
+            tm["fixed"] = tm.get("fixed", 0.0) + t1 - t
+            for (parent, leaf), a in zip(self.interpolated, self.alphas):
+                parts.append(self._interpolated_rows(Q, poses, verts, lo, hi, parent, leaf, float(a), d_hat, reach))
+            t = time.perf_counter()
+            tm["interpolated"] = tm.get("interpolated", 0.0) + t - t1
         if self.settings.self_collision and len(self.robot.self_pairs):
             parts.append(self._self_rows(Q, poses, verts, d_hat, reach))
-        t_self = time.perf_counter()
-        out = Contacts.concatenate([p for p in parts if p is not None], self.robot.n_dof)
-        out.timings = {
-            "fk": t_fk - t0, "fixed": t_fixed - t_fk, "interpolated": t_interp - t_fixed,
-            "self": t_self - t_interp, "total": time.perf_counter() - t0,
-        }
-        return out
+        tm["self"] = tm.get("self", 0.0) + time.perf_counter() - t
+        return parts
+
+    def _near_fixed(self, lo, hi, reach):
+        ob = self.object_bounds[self.fixed]
+        near = np.all(
+            (lo[:, :, None, :] <= ob[None, None, :, 1, :] + reach)
+            & (hi[:, :, None, :] >= ob[None, None, :, 0, :] - reach),
+            axis=3,
+        )
+        t_idx, p_idx, o_loc = np.nonzero(near)
+        return t_idx, p_idx, self.fixed[o_loc]
+
+    def _fixed_rows(self, Q, poses, verts, lo, hi, d_hat, reach, only=None):
+        if not self.fixed.size:
+            return None
+        if only is None:
+            t_idx, p_idx, o_idx = self._near_fixed(lo, hi, reach)
+        else:
+            t_idx, p_idx, o_idx = only
+        if t_idx.size == 0:
+            return None
+        res = self._polytope_pairs(
+            verts[t_idx, p_idx], self.object_vertices[o_idx],
+            [self.robot.pieces[p].shape for p in p_idx], [self.objects[o] for o in o_idx],
+            poses, t_idx, p_idx,
+        )
+        keep = res[0] <= reach
+        return self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
+                          FIXED, np.full(int(keep.sum()), d_hat))
+
+    def _segment_rows(self, Q, poses, verts, d_hat, reach, tm):
+        """Rows between waypoints t and t + 1 (see `query`)."""
+        parts = []
+        t0 = time.perf_counter()
+        K = verts.shape[2]
+        sv = np.concatenate([verts[:-1], verts[1:]], axis=2)  # (T-1, P, 2K, 3)
+        lo, hi = sv.min(axis=2), sv.max(axis=2)
+        mid = None
+        fallback = None
+        if self.fixed.size:
+            t_idx, p_idx, o_idx = self._near_fixed(lo, hi, reach)
+            if t_idx.size:
+                res, inter = gjk_distance(sv[t_idx, p_idx], self.object_vertices[o_idx],
+                                          rel_tol=self.settings.gjk_rel_tol)
+                keep = ~inter & (res.distance <= reach)
+                parts.append(self._split_rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep],
+                                              res.distance[keep], res.normal[keep], res.simplex_a[keep],
+                                              res.weights[keep], sv[t_idx[keep], p_idx[keep]], K,
+                                              FIXED, d_hat))
+                if np.any(inter):
+                    fallback = (t_idx[inter], p_idx[inter], o_idx[inter])
+        t1 = time.perf_counter()
+        tm["fixed"] = tm.get("fixed", 0.0) + t1 - t0
+        for (parent, leaf), a in zip(self.interpolated, self.alphas):
+            parts.append(self._interpolated_rows(Q, poses, sv, lo, hi, parent, leaf, float(a), d_hat,
+                                                 reach, swept=K))
+        t2 = time.perf_counter()
+        tm["interpolated"] = tm.get("interpolated", 0.0) + t2 - t1
+        if fallback is not None or (self.settings.self_collision and len(self.robot.self_pairs)):
+            Qm = 0.5 * (Q[:-1] + Q[1:])
+            poses_m, verts_m = self.place(Qm)
+            if fallback is not None:
+                rows = self._fixed_rows(Qm, poses_m, verts_m, None, None, d_hat, reach, only=fallback)
+                if rows is not None:
+                    parts.append(rows.as_segment(self.robot.n_dof))
+            mid = self._all_rows(Qm, poses_m, verts_m, d_hat, reach, {}, self_only=True)
+            parts += [m.as_segment(self.robot.n_dof) for m in mid if m is not None]
+        tm["segments"] = time.perf_counter() - t0
+        return parts
+
+    def _split_rows(self, Q, poses, t_idx, p_idx, o_idx, dist, normal, idx, w, sv, K, kind, d_hat):
+        """Rows of swept hulls: the witness point's weight on each pose splits the gradient."""
+        if t_idx.size == 0:
+            return None
+        R = t_idx.size
+        r = np.arange(R)[:, None]
+        pts = sv[r, idx]  # (R, 4, 3)
+        on_a = idx < K
+        wa = np.where(on_a, w, 0.0)
+        wb = np.where(on_a, 0.0, w)
+        sa, sb = wa.sum(axis=1), wb.sum(axis=1)
+        pa = np.einsum("rk,rkj->rj", wa, pts) / np.maximum(sa, 1e-300)[:, None]
+        pb = np.einsum("rk,rkj->rj", wb, pts) / np.maximum(sb, 1e-300)[:, None]
+        bodies = self.piece_body[p_idx]
+        Ja = self._jacobian_rows(Q, poses, t_idx, bodies, pa)
+        Jb = self._jacobian_rows(Q, poses, t_idx + 1, bodies, pb)
+        ga = sa[:, None] * np.einsum("rj,rjn->rn", normal, Ja)
+        gb = sb[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
+        point = sa[:, None] * pa + sb[:, None] * pb
+        thr = np.full(R, d_hat) if kind != INTERPOLATED else np.full(R, self.shaping.threshold(d_hat))
+        return Contacts(t_idx, dist, thr, ga, np.full(R, kind), p_idx, o_idx, point, normal, t_idx + 1, gb)
 
     # ------------------------------------------------------------------ pieces of the query
     def _polytope_pairs(self, va, vb, shapes_a, shapes_b, poses, t_idx, p_idx):
@@ -259,7 +361,9 @@ class CollisionModel:
         grad = np.einsum("rj,rjn->rn", normal, J)
         return Contacts(t_idx, dist, threshold, grad, np.full(t_idx.size, kind), p_idx, o_idx, pa, normal)
 
-    def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, a, d_hat, reach):
+    def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, a, d_hat, reach, swept=0):
+        """Eq. (10) rows by Frank-Wolfe over each near piece; with ``swept`` = K the vertex sets are
+        swept hulls (first K vertices at q_t, last K at q_{t+1}) and the rows are segment rows."""
         v1, v2 = self.objects[parent], self.objects[leaf]
         b = np.stack([np.minimum(v1.bounds[0], v2.bounds[0]), np.maximum(v1.bounds[1], v2.bounds[1])])
         near = np.all((lo <= b[1] + reach) & (hi >= b[0] - reach), axis=2)
@@ -267,7 +371,6 @@ class CollisionModel:
         if t_idx.size == 0:
             return None
         f = self.shaping
-
         tau = self.settings.fw_smoothing
 
         def fun(x, rows, tau=tau):
@@ -276,8 +379,9 @@ class CollisionModel:
             w1, w2 = (1 - a) * f.derivative(s1), a * f.derivative(s2)
             return (1 - a) * f.value(s1) + a * f.value(s2), w1[:, None] * g1 + w2[:, None] * g2
 
-        x, _, grad_x, _, _, _ = frank_wolfe_min(
-            fun, verts[t_idx, p_idx], gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter
+        vsets = verts[t_idx, p_idx]
+        x, _, grad_x, lam, _, _ = frank_wolfe_min(
+            fun, vsets, gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter
         )
         # The value is the EXACT interpolated SDF at the minimiser found on the smoothed function
         # (an upper bound of the exact minimum, within about fw_smoothing of it); the gradient is
@@ -285,14 +389,27 @@ class CollisionModel:
         val, _ = fun(x, None, 0.0)
         thr = f.threshold(d_hat)
         keep = val <= f.threshold(reach)
-        t_idx, p_idx, x, val, grad_x = t_idx[keep], p_idx[keep], x[keep], val[keep], grad_x[keep]
-        if t_idx.size == 0:
+        if not np.any(keep):
             return None
-        J = self._jacobian_rows(Q, poses, t_idx, self.piece_body[p_idx], x)
+        t_idx, p_idx, x, val, grad_x, lam, vsets = (
+            t_idx[keep], p_idx[keep], x[keep], val[keep], grad_x[keep], lam[keep], vsets[keep])
+        nrm = grad_x / np.maximum(np.linalg.norm(grad_x, axis=1, keepdims=True), 1e-300)
+        R = t_idx.size
+        bodies = self.piece_body[p_idx]
+        if swept:
+            sa, sb = lam[:, :swept].sum(axis=1), lam[:, swept:].sum(axis=1)
+            pa = np.einsum("rk,rkj->rj", lam[:, :swept], vsets[:, :swept]) / np.maximum(sa, 1e-300)[:, None]
+            pb = np.einsum("rk,rkj->rj", lam[:, swept:], vsets[:, swept:]) / np.maximum(sb, 1e-300)[:, None]
+            Ja = self._jacobian_rows(Q, poses, t_idx, bodies, pa)
+            Jb = self._jacobian_rows(Q, poses, t_idx + 1, bodies, pb)
+            ga = sa[:, None] * np.einsum("rj,rjn->rn", grad_x, Ja)
+            gb = sb[:, None] * np.einsum("rj,rjn->rn", grad_x, Jb)
+            return Contacts(t_idx, val, np.full(R, thr), ga, np.full(R, INTERPOLATED), p_idx,
+                            np.full(R, leaf), x, nrm, t_idx + 1, gb)
+        J = self._jacobian_rows(Q, poses, t_idx, bodies, x)
         grad = np.einsum("rj,rjn->rn", grad_x, J)
-        nrm = np.linalg.norm(grad_x, axis=1, keepdims=True)
-        return Contacts(t_idx, val, np.full(t_idx.size, thr), grad, np.full(t_idx.size, INTERPOLATED),
-                        p_idx, np.full(t_idx.size, leaf), x, grad_x / np.maximum(nrm, 1e-300))
+        return Contacts(t_idx, val, np.full(R, thr), grad, np.full(R, INTERPOLATED),
+                        p_idx, np.full(R, leaf), x, nrm)
 
     def _self_rows(self, Q, poses, verts, d_hat, reach):
         pairs = self.robot.self_pairs

@@ -17,9 +17,11 @@ Two views of the collision constraint:
   which gives the QP more information than the min and no kinks. The SQP reaches it through the
   ``fast_constraints`` hook keyed by the constraint's description.
 
-Samples between waypoints: with ``midpoints`` the constraint is also imposed at
-``(X_t + X_{t+1}) / 2``, its gradient split half and half, so the path cannot cut corners between
-waypoints as easily; the independent validator checks the path densely in the end.
+Between waypoints: with ``midpoints`` (segment rows) the constraint is also imposed on the swept
+hull of every robot piece between consecutive waypoints (`CollisionModel.query` with
+``segments``), its gradient split between the two waypoints by the witness point's weights, so
+the path cannot tunnel through a thin object between waypoints; the independent validator checks
+the path densely in the end.
 
 End states may sit closer to obstacles than d_hat (MoveIt goals 1-10 mm from objects). The
 threshold is ramped near the ends: waypoint at distance i (in steps) from an end whose clearance
@@ -89,40 +91,31 @@ class CollisionConstraint:
         pb = self.problem
         T, n = pb.T, pb.n
         col = pb.collision
-        samples = [X_full]
-        weights = []
-        if pb.midpoints:
-            samples.append(0.5 * (X_full[:-1] + X_full[1:]))
-        Q = np.concatenate(samples)
-        ct = col.query(Q, pb.d_hat)
+        ct = col.query(X_full, pb.d_hat, segments=pb.midpoints)
         self.last_contacts = ct
         self.n_evals += 1
-        w = ct.waypoint
-        is_mid = w >= T
-        thr_scale = pb.sample_threshold[w]  # ramped d_hat per sample, as a fraction
-        # Thresholds: fixed/self rows compare against d_hat_t; interpolated rows against f(d_hat_t).
-        d_t = pb.d_hat * thr_scale
+        a, b = ct.waypoint, ct.waypoint_b
+        seg = b >= 0
+        # Ramped d_hat per row (the smaller of the two ends for a segment row).
+        frac = np.where(seg, np.minimum(pb.waypoint_frac[a], pb.waypoint_frac[np.maximum(b, 0)]),
+                        pb.waypoint_frac[a])
+        d_t = pb.d_hat * frac
         thr = np.where(ct.kind == 1, np.asarray(col.shaping.value(d_t)), d_t)
         c = ct.value - thr
-        # Drop rows of samples that do not depend on free variables.
-        a = np.where(is_mid, w - T, w)
-        b = np.where(is_mid, w - T + 1, w)
-        keep = pb.free_mask[a] | pb.free_mask[b]
-        c, g, a, b, is_mid = c[keep], ct.grad[keep], a[keep], b[keep], is_mid[keep]
+        keep = pb.free_mask[a] | (seg & pb.free_mask[np.maximum(b, 0)])
+        c, ga, gb, a, b, seg = c[keep], ct.grad[keep], ct.grad_b[keep], a[keep], b[keep], seg[keep]
+        self.kept = keep
         R = c.shape[0]
-        wa = np.where(is_mid, 0.5, 1.0)
         rows = np.repeat(np.arange(R), n)
         cols_a = (a[:, None] * n + np.arange(n)).ravel()
-        data_a = (g * wa[:, None]).ravel()
-        mid_rows = np.flatnonzero(is_mid)
-        rows_b = np.repeat(mid_rows, n)
-        cols_b = (b[mid_rows, None] * n + np.arange(n)).ravel()
-        data_b = (0.5 * g[mid_rows]).ravel()
+        sr = np.flatnonzero(seg)
+        rows_b = np.repeat(sr, n)
+        cols_b = (b[sr, None] * n + np.arange(n)).ravel()
         J = sp.csr_matrix(
-            (np.concatenate([data_a, data_b]), (np.concatenate([rows, rows_b]), np.concatenate([cols_a, cols_b]))),
+            (np.concatenate([ga.ravel(), gb[sr].ravel()]),
+             (np.concatenate([rows, rows_b]), np.concatenate([cols_a, cols_b]))),
             shape=(R, T * n),
         )
-        del weights
         return c, J
 
     # --- Drake's view: fixed size, min over objects per (sample, piece)
@@ -142,11 +135,9 @@ class CollisionConstraint:
         n_slots = self.num_outputs()
         out = np.full(n_slots, pb.collision.settings.margin)
         Jout = np.zeros((n_slots, pb.T * pb.n))
-        w = ct.waypoint
-        a = np.where(w >= pb.T, w - pb.T, w)
-        b = np.where(w >= pb.T, w - pb.T + 1, w)
-        keep = pb.free_mask[a] | pb.free_mask[b]
-        slot = (w[keep] * pb.collision.n_pieces + ct.piece[keep]).astype(np.int64)
+        keep = self.kept
+        sample = np.where(ct.waypoint_b >= 0, pb.T + ct.waypoint, ct.waypoint)[keep]
+        slot = (sample * pb.collision.n_pieces + ct.piece[keep]).astype(np.int64)
         order = np.argsort(c, kind="stable")
         slots, first = np.unique(slot[order], return_index=True)
         best = order[first]  # the row with the smallest value in each slot
@@ -206,8 +197,7 @@ class PathProblem:
                 relaxed.append(True)
             else:
                 relaxed.append(False)
-        mid = 0.5 * (frac[:-1] + frac[1:])
-        self.sample_threshold = np.concatenate([frac, mid])
+        self.waypoint_frac = frac
         self.end_handling = EndHandling(float(start_clearance), float(goal_clearance), ramp, *relaxed)
         # --- the Drake program
         prog = MathematicalProgram()

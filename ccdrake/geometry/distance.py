@@ -41,6 +41,9 @@ class PairDistance:
     point_a, point_b : (M, 3) witness points on A and on B (world frame).
     normal : (M, 3) unit vector from B to A; d distance / d (translation of A) = normal.
     iterations : (M,) iterations used.
+    simplex_a, weights : (M, 4) vertex indices into A's vertex array and their convex weights,
+        so ``point_a = sum weights * va[simplex_a]`` (GJK only; None otherwise). Lets a caller
+        split a witness point of a swept hull between the two poses that span it.
     """
 
     distance: np.ndarray
@@ -48,6 +51,8 @@ class PairDistance:
     point_b: np.ndarray
     normal: np.ndarray
     iterations: np.ndarray
+    simplex_a: np.ndarray | None = None
+    weights: np.ndarray | None = None
 
 
 def _support(v: np.ndarray, d: np.ndarray) -> np.ndarray:
@@ -156,7 +161,7 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
     with np.errstate(invalid="ignore", divide="ignore"):
         normal = diff / dist[:, None]
     normal[inter | (dist == 0)] = 0.0
-    return PairDistance(dist, pa, pb, normal, iters), inter
+    return PairDistance(dist, pa, pb, normal, iters, ia, lam), inter
 
 
 def _unit_rows(d: np.ndarray) -> np.ndarray:
