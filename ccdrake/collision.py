@@ -47,6 +47,8 @@ class CollisionSettings:
     fw_smoothing : log-sum-exp temperature of the SDF inside objects during the Frank-Wolfe
         search, m, so it does not stall on the medial-axis kinks; 0 = exact subgradients [5e-4].
     self_collision : check the robot's self-collision pairs [True].
+    self_margin : broadphase margin of self-collision pairs beyond d_hat, m (links are always
+        close to their neighbours, so a small margin keeps the pair count low) [0.01].
     """
 
     margin: float = 0.05
@@ -55,6 +57,7 @@ class CollisionSettings:
     fw_max_iter: int = 40
     fw_smoothing: float = 5e-4
     self_collision: bool = True
+    self_margin: float = 0.01
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.margin) and self.margin >= 0):
@@ -186,7 +189,8 @@ class CollisionModel:
         """Body poses (T, B, 4, 4) and world piece vertices (T, P, K, 3) for configurations Q."""
         poses = self.robot.body_poses(Q)
         X = poses[:, self.piece_body]  # (T, P, 4, 4)
-        verts = np.einsum("tpij,pkj->tpki", X[:, :, :3, :3], self.piece_vertices) + X[:, :, None, :3, 3]
+        verts = np.matmul(self.piece_vertices[None], np.swapaxes(X[:, :, :3, :3], 2, 3))
+        verts += X[:, :, None, :3, 3]
         return poses, verts
 
     def query(self, Q, d_hat: float, *, margin: float | None = None, segments: bool = False) -> Contacts:
@@ -226,7 +230,7 @@ class CollisionModel:
             t = time.perf_counter()
             tm["interpolated"] = tm.get("interpolated", 0.0) + t - t1
         if self.settings.self_collision and len(self.robot.self_pairs):
-            parts.append(self._self_rows(Q, poses, verts, d_hat, reach))
+            parts.append(self._self_rows(Q, poses, verts, d_hat, d_hat + self.settings.self_margin))
         tm["self"] = tm.get("self", 0.0) + time.perf_counter() - t
         return parts
 

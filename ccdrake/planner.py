@@ -60,6 +60,10 @@ class PlanSettings:
     path_length_weight : weight of the Cartesian path-length term, 1/m^2 [0].
     path_length_frame : frame of that term [panda_hand_tcp].
     skip_feasible : skip the SQP of a subproblem whose constraints already hold at the path [True].
+    stage_cost_rtol : relative merit change that ends the SQP of an intermediate subproblem
+        (V_init and interpolation stages only need a feasible, roughly refined path) [1e-2].
+    stage_max_iter : QP solves allowed to an intermediate subproblem [15].
+    final_cost_rtol : the same for the final solve with every object fixed [1e-5].
     feasibility_tol : violation (m) under which a path counts as feasible for skipping [1e-5].
     max_refinements : times the path is densified (T -> 2T - 1) and re-solved when the validator
         rejects it [1].
@@ -84,6 +88,9 @@ class PlanSettings:
     path_length_weight: float = 0.0
     path_length_frame: str = "panda_hand_tcp"
     skip_feasible: bool = True
+    stage_cost_rtol: float = 1e-2
+    stage_max_iter: int = 15
+    final_cost_rtol: float = 1e-5
     feasibility_tol: float = 1e-5
     max_refinements: int = 1
     time_limit: float = 120.0
@@ -319,8 +326,8 @@ class _Planner:
                 X, alpha = X_new, a_next
                 if s.adaptive_alpha:
                     step = min(2.0 * step, 1.0)
-            elif s.adaptive_alpha and step / 2 >= s.min_alpha_step:
-                step /= 2  # retry from the previous path with a smaller step
+            elif s.adaptive_alpha and (a_next - alpha) / 2 >= s.min_alpha_step:
+                step = (a_next - alpha) / 2  # retry from the previous path with a smaller step
             else:
                 X, alpha, ok_all = X_new, a_next, False  # keep going; the final stage decides
         return X, ok_all
@@ -345,7 +352,12 @@ class _Planner:
                 skipped = True
                 ok, it, status, cost = True, 0, "skipped", float("nan")
         if not skipped:
-            res = self.sqp.solve_model(nlp, x)
+            if kind in ("final", "refine"):
+                sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.final_cost_rtol)
+            else:
+                sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.stage_cost_rtol,
+                                         max_iter=min(self.s.sqp.max_iter, self.s.stage_max_iter))
+            res = self.sqp.solve_model(nlp, x, settings=sq)
             x = res.x
             viol = float(res.violation)
             it, status, cost = res.iterations, res.status.value if hasattr(res.status, "value") else str(res.status), res.cost

@@ -552,6 +552,12 @@ class _Visibility:
             self.animation.SetProperty(frame, path, "visible", bool(visible))
             self.state[path] = bool(visible)
 
+    def finish(self, last_frame: int) -> None:
+        """Repeat every value at the last frame: each path's clip must last the whole animation,
+        or a looping viewer would restart the shorter clips early and lose sync."""
+        for path, visible in self.state.items():
+            self.animation.SetProperty(last_frame, path, "visible", visible)
+
 
 def animate(
     scene,
@@ -657,16 +663,19 @@ def animate(
         for b, bp in enumerate(body_paths):
             anim.SetTransform(f, bp, RigidTransform(poses[f, b]))
     bound_pts.append(poses[:, :, :3, 3].reshape(-1, 3))
-    # Ghosts: fixed during each stage (keys at its first and last frame), hidden on the path.
+    # Ghosts: fixed during each stage (keys at its first and last frame), hidden on the path;
+    # their last pose is repeated at the last frame so that their clips span the animation.
+    last = pb.n_frames - 1
     for seg in stage_segs:
         if not n_ghosts:
             break
         gp = _body_poses(geo, seg.ghosts)
+        end = last if seg is stage_segs[-1] else seg.first + seg.n_frames - 1
         for g in range(n_ghosts):
             for b, bp in enumerate(ghost_paths[g]):
                 X = RigidTransform(gp[g, b])
                 anim.SetTransform(seg.first, bp, X)
-                anim.SetTransform(seg.first + seg.n_frames - 1, bp, X)
+                anim.SetTransform(end, bp, X)
     # Visibility per segment.
     vis = _Visibility(anim)
     first_state: dict[str, bool] = {}
@@ -687,6 +696,7 @@ def animate(
         for p, v in state.items():
             vis.set(seg.first, p, v)
             first_state.setdefault(p, v)
+    vis.finish(last)
     for p, v in first_state.items():  # the still scene before playback starts
         mc.SetProperty(p, "visible", v)
 

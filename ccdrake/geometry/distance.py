@@ -60,44 +60,69 @@ def _support(v: np.ndarray, d: np.ndarray) -> np.ndarray:
     return np.argmax(np.einsum("mkj,mj->mk", v, d), axis=1)
 
 
-def _closest_on_simplex(w: np.ndarray, valid: np.ndarray):
-    """Closest point to the origin of conv(w) for simplices w (M, 4, 3) with slot mask (M, 4).
+# Faces of a simplex that contain slot 0 (the newest support point): by the GJK argument the
+# closest point of the grown simplex lies on one of them, so only these 8 need testing.
+_FACES_WITH_NEW = [(0,), (0, 1), (0, 2), (0, 3), (0, 1, 2), (0, 1, 3), (0, 2, 3), (0, 1, 2, 3)]
 
-    Returns barycentric weights (M, 4) (zero on unused slots) and the closest point (M, 3).
+
+def _dot(a, b):
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
+def _closest_on_simplex(w: np.ndarray, valid: np.ndarray):
+    """Closest point to the origin of conv(w) for simplices w (M, 4, 3) whose slot 0 is the new
+    support point (valid (M, 4) marks used slots).
+
+    For each face containing slot 0 the projection of the origin onto its affine hull is solved
+    in closed form (Cramer's rule); a face whose barycentric weights are all positive and whose
+    projection is shortest holds the closest point. Returns weights (M, 4) and the point (M, 3).
     """
     m = w.shape[0]
-    best_norm = np.full(m, np.inf)
-    best_lam = np.zeros((m, 4))
-    for sub in _SUBSETS:
-        idx = list(sub)
-        ok = np.all(valid[:, idx], axis=1)
+    best = np.full(m, np.inf)
+    lam_best = np.zeros((m, 4))
+    w0 = w[:, 0]
+    d = w[:, 1:] - w0[:, None, :]  # (M, 3, 3): rows d1, d2, d3
+    dd = np.einsum("mij,mkj->mik", d, d)  # Gram matrix
+    dw = np.einsum("mij,mj->mi", d, w0)
+    scale = np.maximum(np.einsum("mii->mi", dd), 1e-300)
+    for face in _FACES_WITH_NEW:
+        ok = np.all(valid[:, face], axis=1)
         if not np.any(ok):
             continue
-        w0 = w[:, idx[0]]
-        if len(idx) == 1:
-            lam = np.ones((m, 1))
-        else:
-            d = w[:, idx[1:]] - w0[:, None, :]  # (M, s-1, 3)
-            g = np.einsum("mij,mkj->mik", d, d)
-            rhs = -np.einsum("mij,mj->mi", d, w0)
-            det = np.linalg.det(g)
-            scale = np.einsum("mij,mij->m", d, d) ** (len(idx) - 1)
-            good = np.abs(det) > 1e-12 * np.maximum(scale, 1e-300)
-            ok &= good
-            gs = np.where(good[:, None, None], g, np.eye(len(idx) - 1))
-            mu = np.linalg.solve(gs, rhs[..., None])[..., 0]
-            lam = np.concatenate([1.0 - mu.sum(axis=1, keepdims=True), mu], axis=1)
-        ok &= np.all(lam > -1e-12, axis=1)
-        p = np.einsum("mi,mij->mj", lam, w[:, idx])
-        nrm = np.einsum("mj,mj->m", p, p)
-        take = ok & (nrm < best_norm)
-        if np.any(take):
-            best_norm[take] = nrm[take]
-            full = np.zeros((int(take.sum()), 4))
-            full[:, idx] = np.clip(lam[take], 0.0, None)
-            best_lam[take] = full
-    best_lam /= best_lam.sum(axis=1, keepdims=True)
-    return best_lam, np.einsum("mi,mij->mj", best_lam, w)
+        lam = np.zeros((m, 4))
+        if len(face) == 1:
+            lam[:, 0] = 1.0
+        elif len(face) == 2:
+            i = face[1] - 1
+            mu = -dw[:, i] / scale[:, i]
+            lam[:, 0], lam[:, face[1]] = 1.0 - mu, mu
+        elif len(face) == 3:
+            i, j = face[1] - 1, face[2] - 1
+            a, b, c = dd[:, i, i], dd[:, i, j], dd[:, j, j]
+            det = a * c - b * b
+            ok &= det > 1e-12 * a * c
+            det = np.where(ok, det, 1.0)
+            mu1 = (-dw[:, i] * c + dw[:, j] * b) / det
+            mu2 = (-dw[:, j] * a + dw[:, i] * b) / det
+            lam[:, 0], lam[:, face[1]], lam[:, face[2]] = 1.0 - mu1 - mu2, mu1, mu2
+        else:  # tetrahedron: barycentric coordinates of the origin (its affine hull is R^3)
+            c23 = np.cross(d[:, 1], d[:, 2])
+            det = _dot(d[:, 0], c23)
+            vol = np.sqrt(scale[:, 0] * scale[:, 1] * scale[:, 2])
+            ok &= np.abs(det) > 1e-12 * vol
+            det = np.where(ok, det, 1.0)
+            mu1 = -_dot(w0, c23) / det
+            mu2 = -_dot(w0, np.cross(d[:, 2], d[:, 0])) / det
+            mu3 = -_dot(w0, np.cross(d[:, 0], d[:, 1])) / det
+            lam[:, 0], lam[:, 1], lam[:, 2], lam[:, 3] = 1.0 - mu1 - mu2 - mu3, mu1, mu2, mu3
+        ok &= np.all(lam[:, face] > -1e-12, axis=1)
+        p = np.einsum("mi,mij->mj", lam, w)
+        nrm = _dot(p, p)
+        take = ok & (nrm < best)
+        best[take] = nrm[take]
+        lam_best[take] = np.clip(lam[take], 0.0, None)
+    lam_best /= lam_best.sum(axis=1, keepdims=True)
+    return lam_best, np.einsum("mi,mij->mj", lam_best, w)
 
 
 def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_iter: int = 64):
@@ -112,12 +137,13 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
     ia = np.zeros((m, 4), dtype=np.int64)
     ib = np.zeros((m, 4), dtype=np.int64)
     valid = np.zeros((m, 4), dtype=bool)
-    valid[:, 0] = True
     w = np.zeros((m, 4, 3))
-    w[:, 0] = va[:, 0] - vb[:, 0]
     lam = np.zeros((m, 4))
-    lam[:, 0] = 1.0
-    v = w[:, 0].copy()
+    # Start from the pair of first vertices, kept in slot 1 (slot 0 takes each new point).
+    w[:, 1] = va[:, 0] - vb[:, 0]
+    valid[:, 1] = True
+    lam[:, 1] = 1.0
+    v = w[:, 1].copy()
     active = np.ones(m, dtype=bool)
     inter = np.zeros(m, dtype=bool)
     iters = np.zeros(m, dtype=np.int64)
@@ -126,12 +152,14 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
         if act.size == 0:
             break
         iters[act] += 1
-        vv = np.einsum("mj,mj->m", v[act], v[act])
+        va_, vb_, v_ = va[act], vb[act], v[act]
+        vv = _dot(v_, v_)
         touching = vv <= 1e-24
-        sa = _support(va[act], -v[act])
-        sb = _support(vb[act], v[act])
-        wn = va[act, sa] - vb[act, sb]
-        gap = vv - np.einsum("mj,mj->m", v[act], wn)
+        sa = np.argmax(np.einsum("mkj,mj->mk", va_, -v_), axis=1)
+        sb = np.argmax(np.einsum("mkj,mj->mk", vb_, v_), axis=1)
+        r = np.arange(act.size)
+        wn = va_[r, sa] - vb_[r, sb]
+        gap = vv - _dot(v_, wn)
         # Stop: converged (lower bound meets upper bound), or the new point adds nothing.
         dup = np.any(valid[act] & (ia[act] == sa[:, None]) & (ib[act] == sb[:, None]), axis=1)
         done = touching | (gap <= rel_tol * vv) | dup
@@ -140,23 +168,30 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
         go = act[~done]
         if go.size == 0:
             break
-        # Insert the new point into a free slot (the simplex keeps at most 3 after reduction).
-        slot = np.argmin(valid[go], axis=1)
-        w[go, slot] = wn[~done]
-        ia[go, slot] = sa[~done]
-        ib[go, slot] = sb[~done]
-        valid[go, slot] = True
+        keep = ~done
+        w[go, 0], ia[go, 0], ib[go, 0] = wn[keep], sa[keep], sb[keep]
+        valid[go, 0] = True
         lam_g, v_g = _closest_on_simplex(w[go], valid[go])
-        lam[go] = lam_g
         v[go] = v_g
-        valid[go] = lam_g > 0.0
-        full = valid[go].sum(axis=1) == 4  # origin inside a tetrahedron: overlap
+        used = lam_g > 0.0
+        full = used.sum(axis=1) == 4  # origin inside a tetrahedron: overlap
         inter[go[full]] = True
         active[go[full]] = False
+        # Compact the support set into slots 1..3 (stable order), freeing slot 0.
+        order = np.argsort(~used, axis=1, kind="stable")[:, :3]
+        rr = np.arange(go.size)[:, None]
+        w[go, 1:] = w[go][rr, order]
+        ia[go, 1:] = ia[go][rr, order]
+        ib[go, 1:] = ib[go][rr, order]
+        lam[go, 1:] = lam_g[rr, order]
+        lam[go, 0] = 0.0
+        valid[go, 1:] = used[rr, order]
+        valid[go, 0] = False
+        # (Overlapping pairs lose one simplex point here; their witnesses come from SAT.)
     pa = np.einsum("mi,mij->mj", lam, va[rows[:, None], ia])
     pb = np.einsum("mi,mij->mj", lam, vb[rows[:, None], ib])
     diff = pa - pb
-    dist = np.sqrt(np.einsum("mj,mj->m", diff, diff))
+    dist = np.sqrt(_dot(diff, diff))
     dist[inter] = 0.0
     with np.errstate(invalid="ignore", divide="ignore"):
         normal = diff / dist[:, None]
