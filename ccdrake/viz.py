@@ -537,7 +537,7 @@ def _set_camera(meshcat, points: np.ndarray) -> None:
     target = 0.5 * (lo + hi)
     radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.3)
     view = np.array([1.6, -1.1, 1.0])
-    meshcat.SetCameraPose(target + view / np.linalg.norm(view) * 2.2 * radius, target)
+    meshcat.SetCameraPose(target + view / np.linalg.norm(view) * 1.7 * radius, target)
 
 
 class _Visibility:

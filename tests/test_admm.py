@@ -92,15 +92,18 @@ def test_path_qp_matches_clarabel(linear_solver):
 def test_path_qp_kkt_is_banded():
     n = 7
     pb = make_path_qp(T=32, n=n, n_collision=100, seed=0)
-    ws = mut.AdmmWorkspace(pb)
+    no_dense = mut.ADMMSettings(dense_max_n=0)
+    ws = mut.AdmmWorkspace(pb, no_dense)
     assert ws.linear_solver == "banded"
     # Smoothness couples joint j of waypoints t and t+1 (offset n); a collision row couples the
     # joints of one waypoint (offset < n): the reduced matrix has bandwidth exactly n.
-    assert ws._kkt.bandwidth == n
+    assert ws.bandwidth == n
+    # Small n: auto takes the dense inverse (one dgemv per x-update).
+    assert mut.AdmmWorkspace(pb).linear_solver == "dense"
     # A dense row couples all waypoints: auto falls back to LU.
     A = sp.vstack([pb.A, sp.csc_matrix(np.ones((1, pb.n)))])
     dense = QPProblem(P=pb.P, q=pb.q, A=A, l=np.append(pb.l, -np.inf), u=np.append(pb.u, 50.0))
-    assert mut.AdmmWorkspace(dense).linear_solver == "lu"
+    assert mut.AdmmWorkspace(dense, no_dense).linear_solver == "lu"
 
 
 def test_polish_reaches_exact_active_set():

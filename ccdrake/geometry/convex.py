@@ -73,6 +73,7 @@ class ConvexObject:
     _edge_d: np.ndarray = field(init=False, repr=False)
     _edge_dd: np.ndarray = field(init=False, repr=False)
     _plane_edges: np.ndarray = field(init=False, repr=False)
+    _plane_nbrs: np.ndarray = field(init=False, repr=False)
     _vertices_c: np.ndarray = field(init=False, repr=False)
     _tol: float = field(init=False, repr=False)
 
@@ -86,6 +87,7 @@ class ConvexObject:
         object.__setattr__(self, "_edge_d", np.ascontiguousarray(d))
         object.__setattr__(self, "_edge_dd", np.einsum("ij,ij->i", d, d))
         object.__setattr__(self, "_plane_edges", _plane_edge_table(self))
+        object.__setattr__(self, "_plane_nbrs", _plane_neighbours(self))
         object.__setattr__(self, "_vertices_c", np.ascontiguousarray(self.vertices - center))
         scale = max(float(np.abs(self.vertices - center).max()), 1e-12)
         object.__setattr__(self, "_tol", 1e-12 * scale)
@@ -241,19 +243,24 @@ class ConvexObject:
                 grad[ins] = (e @ normals) / tot[:, None]
         if out.size == 0:
             return sdf, grad
-        # Pass 1: face Voronoi regions. The projection onto the maximising plane lies in P.
+        # Pass 1: face Voronoi regions. The projection onto the maximising plane lies in P, which
+        # for a point of that plane means: inside the half-spaces of its neighbouring planes
+        # (the face polygon is the plane cut by its neighbours).
         proj = xc[out] - sdf[out, None] * grad[out]
-        viol = (proj @ normals.T - off).max(axis=1)
-        rest = out[viol > self._tol]
+        first = imax[out]
+        nb = self._plane_nbrs[first]  # (M, Kn)
+        viol = (np.einsum("mj,mkj->mk", proj, normals[nb]) - off[nb]).max(axis=1)
+        face = viol <= self._tol
+        rest = out[~face]
         if rest.size == 0:
             return sdf, grad
-        # Pass 2: edge and vertex regions. Candidates: edges of the two best planes; the nearest
-        # candidate point y is certified by the normal-cone test (x - y).(v - y) <= 0 for every
-        # vertex v, and uncertified points fall back to all edges. Both branches are exact.
-        hr = h[rest]
-        first = imax[rest]
-        hr[np.arange(rest.size), first] = -np.inf
-        second = np.argmax(hr, axis=1)
+        # Pass 2: edge and vertex regions. Candidates: edges of the best plane and of the best of
+        # its neighbours; the nearest candidate point y is certified by the normal-cone test
+        # (x - y).(v - y) <= 0 for every vertex v, and uncertified points fall back to all edges.
+        # Both branches are exact.
+        first = first[~face]
+        nb = nb[~face]
+        second = nb[np.arange(rest.size), np.argmax(h[rest[:, None], nb], axis=1)]
         cand = np.concatenate([self._plane_edges[first], self._plane_edges[second]], axis=1)
         xr = xc[rest]
         d, g, y = self._segment_distance(xr, cand)
@@ -347,3 +354,25 @@ def _plane_edge_table(obj: ConvexObject) -> np.ndarray:
     first = np.where(counts > 0, table[:, 0], 0)
     table = np.where(table < 0, first[:, None], table)
     return table
+
+
+def _plane_neighbours(obj: ConvexObject) -> np.ndarray:
+    """(P, K) planes sharing an edge with each plane, padded by repetition.
+
+    Falls back to all planes when the hull adjacency is unknown (then the face test is global).
+    """
+    P = len(obj.normals)
+    if obj.edge_planes is None or obj.edge_planes.shape[1] != 2:
+        return np.broadcast_to(np.arange(P), (P, P)).copy()
+    a, b = obj.edge_planes[:, 0], obj.edge_planes[:, 1]
+    src = np.concatenate([a, b])
+    dst = np.concatenate([b, a])
+    order = np.lexsort((dst, src))
+    src, dst = src[order], dst[order]
+    counts = np.bincount(src, minlength=P)
+    k = max(int(counts.max()), 1)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    table = np.full((P, k), -1, dtype=np.int64)
+    table[src, np.arange(src.size) - start[src]] = dst
+    first = np.where(counts > 0, table[:, 0], np.arange(P))
+    return np.where(table < 0, first[:, None], table)

@@ -67,7 +67,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import scipy.linalg as sla
+from scipy.linalg import lapack as _lapack
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
@@ -85,11 +85,18 @@ from pydrake.solvers import (
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.solvers.qp import QPProblem, QPResult, QPStatus
 
+try:  # the compiled kernel behind scipy.sparse's matrix-vector product
+    from scipy.sparse._sparsetools import csr_matvec as _csr_matvec
+except ImportError:  # pragma: no cover - layout of another scipy version
+    _csr_matvec = None
+
 __all__ = [
     "ADMMSettings",
     "AdmmDetails",
     "AdmmSolver",
     "AdmmWorkspace",
+    "NotPositiveDefinite",
+    "carrier_result",
     "explain_unsupported",
     "program_to_qp",
     "solve_problem",
@@ -103,7 +110,11 @@ _RHO_MIN = 1e-6
 _RHO_MAX = 1e6
 _RHO_EQ_FACTOR = 1e3
 _INF = 1e20  # bounds beyond this are treated as infinite (as OSQP_INFTY)
-_LINEAR_SOLVERS = ("auto", "banded", "lu")
+_LINEAR_SOLVERS = ("auto", "banded", "dense", "lu")
+_dpbtrf, _dpbtrs = _lapack.dpbtrf, _lapack.dpbtrs
+_RUIZ_TOL = 0.1  # relative change of every Ruiz factor below which scaling stops
+_MAX_PAIRS = 4_000_000  # pairs of nonzeros per row of A kept by _KKTPattern
+_POLISHABLE = (QPStatus.SOLVED, QPStatus.SOLVED_INACCURATE, QPStatus.MAX_ITER)
 
 
 @dataclass(frozen=True)
@@ -143,13 +154,25 @@ class ADMMSettings:
     """Ruiz equilibration iterations (>= 0, 0 disables). Default 10."""
     polish: bool = False
     """Polish the solution by solving the equality QP on the guessed active set. Default False."""
+    early_polish_factor: float = 100.0
+    """With ``polish``: at a check where both residuals are within this factor of their
+    tolerances and the guessed active set is the same as at the previous check (and was not
+    tried yet), polish; stop as SOLVED when the polished point meets the tolerances. This ends
+    most SQP QPs long before the ADMM iterate itself converges. 0 disables (polish only at
+    the end, as OSQP). (>= 0, dimensionless.) Default 100."""
     polish_delta: float = 1e-6
     """Regularisation of the polishing KKT system (> 0). Default 1e-6."""
     polish_refine_iter: int = 3
     """Iterative-refinement steps of polishing (>= 0). Default 3."""
     linear_solver: str = "auto"
-    """x-update solver: "banded" (banded Cholesky), "lu" (sparse LU) or "auto" (banded when the
-    bandwidth of K is at most ``max_bandwidth_fraction * n``). Default "auto"."""
+    """x-update solver: "banded" (banded Cholesky, LAPACK pbtrf/pbtrs), "dense" (explicit
+    inverse of K from the banded factor, one matrix-vector product per iteration), "lu"
+    (sparse LU) or "auto": "dense" when n <= ``dense_max_n``, else "banded" when the bandwidth
+    of K is at most ``max_bandwidth_fraction * n``, else "lu". Default "auto"."""
+    dense_max_n: int = 256
+    """For "auto": largest n that uses the dense inverse (>= 0). Measured on the recorded SQP
+    QPs, a solve with the inverse took 3-4 us against 14-20 us for pbtrs at n ~ 100-210, at
+    a cost of 0.3-2 ms per factorization, and lost at n = 430 (memory bound). Default 256."""
     max_bandwidth_fraction: float = 0.25
     """For "auto": largest bandwidth, as a fraction of n, that still uses the banded Cholesky
     (in (0, 1]). Default 0.25."""
@@ -186,6 +209,10 @@ class ADMMSettings:
         need(self.polish_delta > 0, "polish_delta", "> 0")
         need(self.linear_solver in _LINEAR_SOLVERS, "linear_solver", f"one of {_LINEAR_SOLVERS}")
         need(0.0 < self.max_bandwidth_fraction <= 1.0, "max_bandwidth_fraction", "in (0, 1]")
+        need(self.early_polish_factor >= 0 and np.isfinite(self.early_polish_factor),
+             "early_polish_factor", "a finite float >= 0")
+        need(isinstance(self.dense_max_n, (int, np.integer)) and not isinstance(
+            self.dense_max_n, bool) and self.dense_max_n >= 0, "dense_max_n", "an int >= 0")
 
     def as_dict(self) -> dict[str, Any]:
         """All fields as a plain dict (for benchmark logs)."""
@@ -212,6 +239,48 @@ class ADMMSettings:
 
 
 # --------------------------------------------------------------------------------------------
+# Sparse products without scipy.sparse's per-call overhead.
+# --------------------------------------------------------------------------------------------
+
+
+class _MatVec:
+    """``out = M @ v`` for a fixed CSR matrix through scipy's compiled kernel.
+
+    ``scipy.sparse``'s ``@`` costs ~5-10 us of Python dispatch per call, more than the product
+    itself at these sizes (a few hundred nonzeros); the kernel ``csr_matvec`` is called directly
+    (it accumulates, so ``out`` is zeroed first). A CSC matrix is the CSR matrix of its
+    transpose, so ``_MatVec.transposed(csc)`` gives ``M' v`` without a copy.
+    """
+
+    def __init__(self, n_rows: int, n_cols: int, indptr, indices, data) -> None:
+        self.shape = (n_rows, n_cols)
+        self.indptr = np.ascontiguousarray(indptr, dtype=np.int32)
+        self.indices = np.ascontiguousarray(indices, dtype=np.int32)
+        self.data = np.ascontiguousarray(data, dtype=np.float64)
+
+    @classmethod
+    def of(cls, M: sp.spmatrix) -> _MatVec:
+        C = sp.csr_matrix(M)
+        return cls(C.shape[0], C.shape[1], C.indptr, C.indices, C.data)
+
+    @classmethod
+    def transposed(cls, M: sp.csc_matrix) -> _MatVec:
+        return cls(M.shape[1], M.shape[0], M.indptr, M.indices, M.data)
+
+    def __call__(self, v: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        if out is None:
+            out = np.zeros(self.shape[0])
+        else:
+            out.fill(0.0)
+        if _csr_matvec is None:  # pragma: no cover - scipy without the private kernel
+            out += sp.csr_matrix((self.data, self.indices, self.indptr), shape=self.shape) @ v
+        else:
+            _csr_matvec(self.shape[0], self.shape[1], self.indptr, self.indices, self.data,
+                        v, out)
+        return out
+
+
+# --------------------------------------------------------------------------------------------
 # Scaling (Ruiz equilibration of the KKT matrix [P A'; A 0]).
 # --------------------------------------------------------------------------------------------
 
@@ -223,13 +292,18 @@ class _Scaling:
     c: float  # cost scaling
 
 
+def _segment_max(absdata: np.ndarray, indptr: np.ndarray, size: int) -> np.ndarray:
+    """Max of ``absdata`` over each segment ``indptr[i]:indptr[i+1]`` (0 for empty ones)."""
+    out = np.zeros(size)
+    if absdata.size:
+        nonempty = indptr[1:] > indptr[:-1]
+        out[nonempty] = np.maximum.reduceat(absdata, indptr[:-1][nonempty])
+    return out
+
+
 def _col_inf_norm(M: sp.csc_matrix) -> np.ndarray:
     """Infinity norm of each column of a CSC matrix, (n,)."""
-    out = np.zeros(M.shape[1])
-    if M.nnz:
-        nonempty = np.diff(M.indptr) > 0
-        out[nonempty] = np.maximum.reduceat(np.abs(M.data), M.indptr[:-1][nonempty])
-    return out
+    return _segment_max(np.abs(M.data), M.indptr, M.shape[1])
 
 
 def _row_inf_norm(M: sp.csc_matrix) -> np.ndarray:
@@ -251,22 +325,49 @@ def _ruiz(P: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, iters: int):
 
     Each step divides every column of ``[P A'; A 0]`` by the square root of its infinity norm
     (D for variables, E for rows), then rescales the cost by ``c`` so that the mean column norm
-    of P and ||q||_inf are about 1. Entries are scaled in place on the CSC data arrays.
+    of P and ||q||_inf are about 1; it stops early once no factor would change by more than
+    `_RUIZ_TOL`. Entries are scaled in place on the CSC data arrays; the
+    segment starts of the column and row maxima are computed once (row maxima through a fixed
+    CSR permutation of A's data), so a step is ~20 numpy calls.
     """
     n, m = P.shape[0], A.shape[0]
     D, E, c = np.ones(n), np.ones(m), 1.0
     Ps, qs, As = P.copy(), q.copy(), A.copy()
     p_cols = np.repeat(np.arange(n), np.diff(Ps.indptr))
     a_cols = np.repeat(np.arange(n), np.diff(As.indptr))
+    order = np.argsort(As.indices, kind="stable")  # CSC data -> row-major order
+    row_ptr = np.concatenate([[0], np.cumsum(np.bincount(As.indices, minlength=m))])
+
+    def seg(indptr):
+        nonempty = np.flatnonzero(indptr[1:] > indptr[:-1])
+        return nonempty, indptr[:-1][nonempty]
+
+    p_ne, p_st = seg(Ps.indptr)
+    a_ne, a_st = seg(As.indptr)
+    r_ne, r_st = seg(row_ptr)
+    col_p, col_a, row_a = np.zeros(n), np.zeros(n), np.zeros(m)
     for _ in range(iters):
-        d = 1.0 / np.sqrt(_limit(np.maximum(_col_inf_norm(Ps), _col_inf_norm(As))))
-        e = 1.0 / np.sqrt(_limit(_row_inf_norm(As))) if m else np.zeros(0)
+        if Ps.nnz:
+            col_p[p_ne] = np.maximum.reduceat(np.abs(Ps.data), p_st)
+        if As.nnz:
+            abs_a = np.abs(As.data)
+            col_a[a_ne] = np.maximum.reduceat(abs_a, a_st)
+            row_a[r_ne] = np.maximum.reduceat(abs_a[order], r_st)
+        d = 1.0 / np.sqrt(_limit(np.maximum(col_p, col_a)))
+        e = 1.0 / np.sqrt(_limit(row_a))
+        if (np.abs(d - 1.0).max(initial=0.0) < _RUIZ_TOL
+                and np.abs(e - 1.0).max(initial=0.0) < _RUIZ_TOL):
+            break  # equilibrated: further steps change no factor by more than _RUIZ_TOL
         Ps.data *= d[Ps.indices] * d[p_cols]
         As.data *= e[As.indices] * d[a_cols]
         qs *= d
-        D, E = D * d, E * e
-        mean_p = float(np.mean(_col_inf_norm(Ps))) if n else 1.0
-        gamma = 1.0 / float(_limit(np.array([max(mean_p, np.max(np.abs(qs), initial=0.0))]))[0])
+        D *= d
+        E *= e
+        if Ps.nnz:
+            col_p[p_ne] = np.maximum.reduceat(np.abs(Ps.data), p_st)
+        mean_p = float(col_p.mean()) if n else 1.0
+        norm = max(mean_p, float(np.abs(qs).max()) if n else 0.0)
+        gamma = 1.0 / (1.0 if norm < 1e-4 else min(norm, 1e4))
         Ps.data *= gamma
         qs *= gamma
         c *= gamma
@@ -284,41 +385,154 @@ def bandwidth(M: sp.spmatrix) -> int:
     return int(np.max(np.abs(C.row - C.col), initial=0))
 
 
-class _NotPositiveDefinite(Exception):
+class NotPositiveDefinite(Exception):
     """K = P + sigma I + A'RA failed to factor: P is not PSD."""
 
 
-class _KKTSolver:
-    """Factorization of ``K = P + sigma I + A' diag(rho) A`` (banded Cholesky or sparse LU)."""
+_NotPositiveDefinite = NotPositiveDefinite  # old private name, kept for existing importers
 
-    def __init__(self, P: sp.csc_matrix, A: sp.csc_matrix, sigma: float, rho_vec: np.ndarray,
-                 kind: str, max_bandwidth_fraction: float) -> None:
+
+class _KKTPattern:
+    """Sparsity pattern of ``K(d, r) = P + diag(d) + A' diag(r) A`` and a cheap assembly.
+
+    The values of K on its (fixed) CSC pattern are ``P_on_K + d[diag] + W r`` with ``W`` the
+    (nnz(K), m) matrix of the products ``A_ri A_rj`` over the pairs of nonzeros of each row
+    of A, applied as one ``bincount``: re-assembling K after a change of rho (or for polishing,
+    with r = 1/delta on the active rows) costs a few us instead of a scipy ``A' R A``
+    (~0.3 ms of overhead at n ~ 200). Built with numpy only (no scipy.sparse products). When
+    the rows of A are so dense that the pairs would exceed `_MAX_PAIRS`, values come from
+    scipy's product instead.
+    """
+
+    def __init__(self, P: sp.csc_matrix, A: sp.csc_matrix) -> None:
+        n, m = P.shape[0], A.shape[0]
+        self.n = n
+        order = np.argsort(A.indices, kind="stable")  # CSC -> row-major order of A's data
+        cnt = np.bincount(A.indices, minlength=m)
+        row_ptr = np.concatenate([[0], np.cumsum(cnt)])
+        tot = cnt * cnt
+        p_cols = np.repeat(np.arange(n), np.diff(P.indptr))
+        p_keys = p_cols.astype(np.int64) * n + P.indices
+        diag_keys = np.arange(n, dtype=np.int64) * (n + 1)
+        self._A, self._P = A, P
+        self._pairs = int(tot.sum()) <= _MAX_PAIRS
+        if self._pairs:
+            row_of = np.repeat(np.arange(m), tot)
+            start = np.repeat(np.concatenate([[0], np.cumsum(tot)[:-1]]), tot)
+            off = np.arange(row_of.size) - start
+            c_row = np.maximum(cnt[row_of], 1)
+            ia = order[row_ptr[row_of] + off // c_row]
+            ib = order[row_ptr[row_of] + off % c_row]
+            a_col_csc = np.repeat(np.arange(n), np.diff(A.indptr))
+            ci, cj = a_col_csc[ia], a_col_csc[ib]  # K entry (row ci, column cj)
+            pair_keys = cj.astype(np.int64) * n + ci
+            keys = self._pattern_keys(P, A)
+            self._pair_pos = np.searchsorted(keys, pair_keys)
+            self._pair_row = row_of
+            self._pair_val = A.data[ia] * A.data[ib]
+        else:
+            keys = self._pattern_keys(P, A)
+        self._keys = keys
+        self.rows = (keys % n).astype(np.int32)
+        self.cols = (keys // n).astype(np.int32)
+        self.indices = self.rows
+        self.indptr = np.searchsorted(self.cols, np.arange(n + 1)).astype(np.int32)
+        self.nnz = keys.size
+        self._p_pos = np.searchsorted(keys, p_keys)
+        self._p_val = P.data.copy()
+        self._diag_pos = np.searchsorted(keys, diag_keys)
+        self.bandwidth = int(np.max(np.abs(self.rows - self.cols), initial=0))
+        low = self.rows >= self.cols
+        self._low = np.flatnonzero(low)
+        self._band_flat = ((self.rows[low] - self.cols[low]).astype(np.int64) * n
+                           + self.cols[low])
+
+    @staticmethod
+    def _pattern_keys(P: sp.csc_matrix, A: sp.csc_matrix) -> np.ndarray:
+        """Sorted keys ``col * n + row`` of the pattern of |P| + I + |A|'|A| (no cancellation:
+        all-ones data), from scipy's compiled product (faster than sorting the pairs)."""
         n = P.shape[0]
-        K = sp.csc_matrix(P + sigma * sp.eye(n, format="csc") + A.T @ sp.diags(rho_vec) @ A)
-        self.bandwidth = bandwidth(K)
-        if kind == "auto":
-            kind = "banded" if self.bandwidth <= max(1, max_bandwidth_fraction * n) else "lu"
+        ones = lambda M: sp.csc_matrix((np.ones(M.nnz), M.indices, M.indptr), shape=M.shape)
+        Ao = ones(A)
+        K = sp.csc_matrix(ones(P) + sp.eye(n, format="csc") + sp.csc_matrix(Ao.T @ Ao))
+        K.sort_indices()
+        return np.repeat(np.arange(n, dtype=np.int64), np.diff(K.indptr)) * n + K.indices
+
+    def values(self, diag: float, r: np.ndarray) -> np.ndarray:
+        """Data of ``K(diag * 1, r)`` on the pattern, (nnz,)."""
+        if self._pairs:
+            data = np.bincount(self._pair_pos, weights=self._pair_val * r[self._pair_row],
+                               minlength=self.nnz)
+        else:
+            S = sp.coo_matrix(self._A.T @ sp.diags(r) @ self._A)
+            data = np.zeros(self.nnz)
+            np.add.at(data, np.searchsorted(self._keys, S.col.astype(np.int64) * self.n
+                                            + S.row), S.data)
+        data[self._p_pos] += self._p_val  # positions are unique (P has no duplicates)
+        data[self._diag_pos] += diag
+        return data
+
+    def csc(self, data: np.ndarray) -> sp.csc_matrix:
+        return sp.csc_matrix((data, self.indices, self.indptr), shape=(self.n, self.n))
+
+    def lower_band(self, data: np.ndarray) -> np.ndarray:
+        """LAPACK lower band storage ``ab[i - j, j] = K[i, j]``, (bandwidth + 1, n)."""
+        ab = np.zeros((self.bandwidth + 1, self.n))
+        ab.flat[self._band_flat] = data[self._low]
+        return ab
+
+
+class _KKTSolver:
+    """Factorization of a K on a `_KKTPattern`: banded Cholesky, dense inverse or sparse LU.
+
+    "banded" calls LAPACK ``dpbtrf`` / ``dpbtrs`` directly (scipy's ``cho_solve_banded``
+    wrapper adds ~10 us of checks per call); "dense" forms ``K^{-1}`` once from the banded
+    factor so that each solve is one ``dgemv`` (fastest per solve for small n, costly to
+    refactor); "lu" is ``scipy.sparse.linalg.splu`` for a K that is not banded.
+    """
+
+    def __init__(self, pattern: _KKTPattern, data: np.ndarray, kind: str) -> None:
         self.kind = kind
-        if kind == "banded":
-            Kl = sp.coo_matrix(sp.tril(K))
-            ab = np.zeros((self.bandwidth + 1, n))
-            ab[Kl.row - Kl.col, Kl.col] = Kl.data
-            try:
-                self._chol = sla.cholesky_banded(ab, lower=True, check_finite=False)
-            except np.linalg.LinAlgError as exc:
-                raise _NotPositiveDefinite(str(exc)) from exc
+        n = pattern.n
+        if kind in ("banded", "dense"):
+            chol, info = _dpbtrf(pattern.lower_band(data), lower=1)
+            if info != 0:
+                raise NotPositiveDefinite(f"banded Cholesky of K failed (LAPACK info {info})")
+            self._chol = chol
+            if kind == "dense":
+                inv, info = _dpbtrs(chol, np.eye(n), lower=1)
+                self._inv = np.ascontiguousarray(inv)
         else:
             try:
-                self._lu = spla.splu(K)
+                self._lu = spla.splu(pattern.csc(data))
             except RuntimeError as exc:  # exactly singular
-                raise _NotPositiveDefinite(str(exc)) from exc
+                raise NotPositiveDefinite(str(exc)) from exc
             if not np.all(np.isfinite(self._lu.U.diagonal())):
-                raise _NotPositiveDefinite("LU of K has non-finite pivots")
+                raise NotPositiveDefinite("LU of K has non-finite pivots")
 
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
+    def solve(self, rhs: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """``K^{-1} rhs`` (in ``out`` when given, for the dense kind)."""
+        if self.kind == "dense":
+            return np.dot(self._inv, rhs, out=out)
         if self.kind == "banded":
-            return sla.cho_solve_banded((self._chol, True), rhs, check_finite=False)
+            return _dpbtrs(self._chol, rhs, lower=1)[0]
         return self._lu.solve(rhs)
+
+    def solve_exact(self, rhs: np.ndarray) -> np.ndarray:
+        """Like `solve` but from the factor, never the explicit inverse (for polishing)."""
+        if self.kind == "lu":
+            return self._lu.solve(rhs)
+        return _dpbtrs(self._chol, rhs, lower=1)[0]
+
+
+def _choose_linear_solver(requested: str, pattern: _KKTPattern, s) -> str:
+    """Kind of factorization for ``requested`` ("auto" decides from n and the bandwidth)."""
+    if requested != "auto":
+        return requested
+    n = pattern.n
+    if n <= s.dense_max_n:
+        return "dense"
+    return "banded" if pattern.bandwidth <= max(1, s.max_bandwidth_fraction * n) else "lu"
 
 
 # --------------------------------------------------------------------------------------------
@@ -362,7 +576,18 @@ class AdmmWorkspace:
             P, A = pb.P.copy(), pb.A.copy()
             self.scale = _Scaling(np.ones(pb.n), np.ones(pb.m), 1.0)
         self.P, self.A = sp.csc_matrix(P), sp.csc_matrix(A)
-        self.AT = sp.csr_matrix(self.A.T)
+        self._Pmv = _MatVec.transposed(self.P)  # P symmetric: P' v = P v
+        self._Amv = _MatVec.of(self.A)
+        self._ATmv = _MatVec.transposed(self.A)
+        self._pattern = _KKTPattern(self.P, self.A)
+        self._kind = _choose_linear_solver(s.linear_solver, self._pattern, s)
+        sc = self.scale
+        self._inv_E = 1.0 / sc.E
+        self._inv_cD = 1.0 / (sc.c * sc.D)
+        # Unscaled A (CSR and its transpose) for the infeasibility certificates.
+        self._A_u = _MatVec.of(pb.A)
+        self._AT_u = _MatVec.transposed(pb.A)
+        self._P_u = _MatVec.transposed(pb.P)
 
     def _set_vectors(self) -> None:
         pb, sc = self.problem, self.scale
@@ -371,6 +596,10 @@ class AdmmWorkspace:
         l[l < -_INF] = -np.inf
         u[u > _INF] = np.inf
         self.l, self.u = sc.E * l, sc.E * u
+        self._u_inf, self._l_inf = np.isinf(pb.u), np.isinf(pb.l)
+        self._u_fin = np.where(self._u_inf, 0.0, pb.u)
+        self._l_fin = np.where(self._l_inf, 0.0, pb.l)
+        self._q_u_norm = float(np.max(np.abs(pb.q), initial=0.0))
 
     def _make_rho_vec(self, rho: float) -> np.ndarray:
         rv = np.full(self.problem.m, rho)
@@ -381,14 +610,19 @@ class AdmmWorkspace:
         return rv
 
     def _factor(self) -> None:
-        s = self.settings
-        self._kkt = _KKTSolver(self.P, self.A, s.sigma, self._rho_vec, s.linear_solver,
-                               s.max_bandwidth_fraction)
+        data = self._pattern.values(self.settings.sigma, self._rho_vec)
+        self._kkt = _KKTSolver(self._pattern, data, self._kind)
+        self._inv_rho_vec = 1.0 / self._rho_vec
 
     @property
     def linear_solver(self) -> str:
-        """"banded" or "lu": the factorization in use."""
+        """"banded", "dense" or "lu": the factorization in use."""
         return self._kkt.kind
+
+    @property
+    def bandwidth(self) -> int:
+        """Bandwidth of K = P + sigma I + A'RA (largest |i - j| of its pattern)."""
+        return self._pattern.bandwidth
 
     # -- public lifecycle -------------------------------------------------------------------
     def update(self, q=None, l=None, u=None, P=None, A=None) -> None:
@@ -397,31 +631,31 @@ class AdmmWorkspace:
         Vectors alone reuse the factorization (unless the set of equality rows changes).
         """
         pb = self.problem
-        newP = pb.P if P is None else P
-        newA = pb.A if A is None else A
+        if P is None and A is None:
+            self.problem = pb.with_vectors(q=q, l=l, u=u)
+            self._set_vectors()
+            rv = self._make_rho_vec(self.rho)
+            if not np.array_equal(rv, self._rho_vec):
+                self._rho_vec = rv
+                self._factor()
+                self.factorizations += 1
+            return
         self.problem = QPProblem(
-            P=newP, q=pb.q if q is None else q, A=newA,
+            P=pb.P if P is None else P, q=pb.q if q is None else q, A=pb.A if A is None else A,
             l=pb.l if l is None else l, u=pb.u if u is None else u,
         )
         if self.problem.A.shape != pb.A.shape:
+            self.problem = pb
             raise ProblemError(
-                f"update() keeps the shape of A: expected {pb.A.shape}, got {self.problem.A.shape}"
+                f"update() keeps the shape of A: expected {pb.A.shape}, got {A.shape}"
             )
-        if P is not None or A is not None:
-            xs, ys = self.unscaled_iterate()
-            self._setup_matrices()
-            self._set_vectors()
-            self._rho_vec = self._make_rho_vec(self.rho)
-            self._factor()
-            self.factorizations += 1
-            self.warm_start(xs, ys)
-            return
+        xs, ys = self.unscaled_iterate()
+        self._setup_matrices()
         self._set_vectors()
-        rv = self._make_rho_vec(self.rho)
-        if not np.array_equal(rv, self._rho_vec):
-            self._rho_vec = rv
-            self._factor()
-            self.factorizations += 1
+        self._rho_vec = self._make_rho_vec(self.rho)
+        self._factor()
+        self.factorizations += 1
+        self.warm_start(xs, ys)
 
     def warm_start(self, x: np.ndarray | None = None, y: np.ndarray | None = None) -> None:
         """Start the next solve from ``x`` (n,) and/or ``y`` (m,) (unscaled; z = A x)."""
@@ -432,7 +666,7 @@ class AdmmWorkspace:
                 raise ProblemError(f"warm-start x must be finite with .size = {self.problem.n}. "
                                    f"Got .size = {x.size} instead.")
             self.x = x / sc.D
-            self.z = self.A @ self.x
+            self.z = self._Amv(self.x)
         if y is not None:
             y = np.asarray(y, dtype=float).reshape(-1)
             if y.size != self.problem.m or not np.all(np.isfinite(y)):
@@ -451,16 +685,16 @@ class AdmmWorkspace:
         sc = self.scale
         return sc.D * self.x, sc.E * self.y / sc.c
 
-    # -- ADMM steps (scaled space) --------------------------------------------------------
+    # -- ADMM steps (scaled space; `solve` runs the same steps fused and in place) --------
     def update_x(self, x: np.ndarray, z: np.ndarray, y: np.ndarray):
         """Solve the x-update; return (xt, zt) = (K^{-1} rhs, A xt)."""
-        rhs = self.settings.sigma * x - self.q + self.AT @ (self._rho_vec * z - y)
+        rhs = self.settings.sigma * x - self.q + self._ATmv(self._rho_vec * z - y)
         xt = self._kkt.solve(rhs)
-        return xt, self.A @ xt
+        return xt, self._Amv(xt)
 
     def update_z(self, zr: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Project the relaxed z plus the scaled dual on [l, u]."""
-        return np.clip(zr + y / self._rho_vec, self.l, self.u)
+        return np.clip(zr + y * self._inv_rho_vec, self.l, self.u)
 
     def update_y(self, y: np.ndarray, zr: np.ndarray, z: np.ndarray) -> np.ndarray:
         """Dual ascent step."""
@@ -468,67 +702,61 @@ class AdmmWorkspace:
 
     def residuals(self, x, z, y):
         """Unscaled (r_prim, r_dual, eps_prim, eps_dual) and the scaled normalisers for rho."""
-        s, sc = self.settings, self.scale
-        Ax = self.A @ x
-        Px = self.P @ x
-        ATy = self.AT @ y
-        # Unscale: A x -> E^-1 (A x), z -> E^-1 z, P x -> D^-1 Px / c, A'y -> D^-1 A'y / c.
-        ax_u, z_u = Ax / sc.E, z / sc.E
-        r_prim = float(np.max(np.abs(ax_u - z_u), initial=0.0))
-        px_u, aty_u, q_u = Px / (sc.c * sc.D), ATy / (sc.c * sc.D), self.q / (sc.c * sc.D)
-        r_dual = float(np.max(np.abs(px_u + q_u + aty_u), initial=0.0))
-        n_prim = max(np.max(np.abs(ax_u), initial=0.0), np.max(np.abs(z_u), initial=0.0))
-        n_dual = max(np.max(np.abs(px_u), initial=0.0), np.max(np.abs(aty_u), initial=0.0),
-                     np.max(np.abs(q_u), initial=0.0))
+        s = self.settings
+        Ax, Px, ATy = self._Amv(x), self._Pmv(x), self._ATmv(y)
+        d = Ax - z
+        sp_res = _amax(d)
+        sp_n = max(_amax(Ax), _amax(z))
+        d *= self._inv_E
+        r_prim = _amax(d)
+        n_prim = max(_amax(Ax * self._inv_E), _amax(z * self._inv_E))
+        g = Px + self.q
+        g += ATy
+        sd_res = _amax(g)
+        sd_n = max(_amax(Px), _amax(ATy), _amax(self.q))
+        g *= self._inv_cD
+        r_dual = _amax(g)
+        Px *= self._inv_cD
+        ATy *= self._inv_cD
+        n_dual = max(_amax(Px), _amax(ATy), self._q_u_norm)
         eps_prim = s.eps_abs + s.eps_rel * n_prim
         eps_dual = s.eps_abs + s.eps_rel * n_dual
-        # Scaled quantities for rho adaptation (OSQP adapts in the scaled space).
-        sp_res = np.max(np.abs(Ax - z), initial=0.0)
-        sd_res = np.max(np.abs(Px + self.q + ATy), initial=0.0)
-        sp_n = max(np.max(np.abs(Ax), initial=0.0), np.max(np.abs(z), initial=0.0))
-        sd_n = max(np.max(np.abs(Px), initial=0.0), np.max(np.abs(ATy), initial=0.0),
-                   np.max(np.abs(self.q), initial=0.0))
         return r_prim, r_dual, eps_prim, eps_dual, (sp_res, sd_res, sp_n, sd_n)
 
     def is_primal_infeasible(self, dy: np.ndarray) -> np.ndarray | None:
         """Unscaled certificate y (m,) if ``dy`` (scaled) proves ``l <= Ax <= u`` empty."""
         if dy.size == 0:
             return None
-        pb, sc = self.problem, self.scale
-        cert = sc.E * dy  # unscaled up to the positive factor 1/c
-        norm = np.max(np.abs(cert))
+        cert = self.scale.E * dy  # unscaled up to the positive factor 1/c
+        norm = _amax(cert)
         if norm <= 1e-30:
             return None
         eps = self.settings.eps_prim_inf * norm
-        # Components pushing on an infinite bound must vanish.
         pos, neg = np.maximum(cert, 0.0), np.minimum(cert, 0.0)
-        if np.any(pos[np.isinf(pb.u)] > eps) or np.any(neg[np.isinf(pb.l)] < -eps):
+        if self._u_fin @ pos + self._l_fin @ neg >= -eps:  # cheapest test first
             return None
-        if np.max(np.abs(pb.A.T @ cert), initial=0.0) > eps:
+        # Components pushing on an infinite bound must vanish.
+        if np.any(pos[self._u_inf] > eps) or np.any(neg[self._l_inf] < -eps):
             return None
-        u_fin = np.where(np.isinf(pb.u), 0.0, pb.u)
-        l_fin = np.where(np.isinf(pb.l), 0.0, pb.l)
-        if u_fin @ pos + l_fin @ neg < -eps:
-            return cert / norm
-        return None
+        if _amax(self._AT_u(cert)) > eps:
+            return None
+        return cert / norm
 
     def is_dual_infeasible(self, dx: np.ndarray) -> np.ndarray | None:
         """Unscaled certificate dx (n,) if ``dx`` (scaled) is a descent ray of the QP."""
-        pb, sc = self.problem, self.scale
-        cert = sc.D * dx
-        norm = np.max(np.abs(cert), initial=0.0)
+        pb = self.problem
+        cert = self.scale.D * dx
+        norm = _amax(cert)
         if norm <= 1e-30:
             return None
         eps = self.settings.eps_dual_inf * norm
         if pb.q @ cert > -eps:
             return None
-        if np.max(np.abs(pb.P @ cert), initial=0.0) > eps:
+        if _amax(self._P_u(cert)) > eps:
             return None
         if pb.m:
-            Adx = pb.A @ cert
-            up_ok = np.isinf(pb.u) | (Adx <= eps)
-            lo_ok = np.isinf(pb.l) | (Adx >= -eps)
-            if not np.all(up_ok & lo_ok):
+            Adx = self._A_u(cert)
+            if np.any(~self._u_inf & (Adx > eps)) or np.any(~self._l_inf & (Adx < -eps)):
                 return None
         return cert / norm
 
@@ -550,27 +778,69 @@ class AdmmWorkspace:
 
     # -- main loop -------------------------------------------------------------------------
     def solve(self) -> QPResult:
-        """Run ADMM from the current iterate; return a `QPResult` (unscaled)."""
+        """Run ADMM from the current iterate; return a `QPResult` (unscaled).
+
+        The steps of `update_x`, `update_z` and `update_y` run fused on preallocated buffers
+        (one ``csr_matvec`` each for A' w and A xt, one factor solve, ~15 in-place ufuncs);
+        residuals, infeasibility and rho are checked every ``check_every`` /
+        ``adaptive_rho_interval`` iterations, and with ``polish`` an early polish is tried at
+        checks once the residuals are within ``early_polish_factor`` of the tolerances.
+        """
         s = self.settings
         t0 = time.perf_counter()
         log = logger.info if s.verbose else logger.debug
-        x, z, y = self.x, self.z, self.y
+        n, m = self.problem.n, self.problem.m
+        x, z, y = self.x.copy(), self.z.copy(), self.y.copy()
+        x_prev, y_prev = np.empty(n), np.empty(m)
+        w, zt, zr, tm = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+        rhs, tn = np.empty(n), np.empty(n)
+        xt = np.empty(n)
+        sigma, alpha, beta = s.sigma, s.alpha, 1.0 - s.alpha
+        q, lo, hi = self.q, self.l, self.u
+        amv, atmv = self._Amv, self._ATmv
+        dense = self._kkt.kind == "dense"
         status = QPStatus.MAX_ITER
         prim_cert = dual_cert = None
         r_prim = r_dual = np.inf
         eps_p = eps_d = 0.0
         rho_updates = 0
+        polished = None
+        tried: set[bytes] = set()
+        last_key = b""
         k = 0
-        x_prev, y_prev = x, y
         for k in range(1, s.max_iter + 1):
             check = (k % s.check_every == 0) or k == s.max_iter
             if check:
-                x_prev, y_prev = x, y
-            xt, zt = self.update_x(x, z, y)
-            x = s.alpha * xt + (1.0 - s.alpha) * x
-            zr = s.alpha * zt + (1.0 - s.alpha) * z
-            z = self.update_z(zr, y)
-            y = self.update_y(y, zr, z)
+                x_prev[:] = x
+                y_prev[:] = y
+            rho_v, inv_rho = self._rho_vec, self._inv_rho_vec
+            kkt = self._kkt
+            # x-update: (P + sigma I + A'RA) xt = sigma x - q + A'(R z - y).
+            np.multiply(rho_v, z, out=w)
+            w -= y
+            atmv(w, rhs)
+            np.multiply(x, sigma, out=tn)
+            rhs += tn
+            rhs -= q
+            if dense:
+                kkt.solve(rhs, xt)
+            else:
+                xt = kkt.solve(rhs)
+            amv(xt, zt)
+            # Relaxation.
+            x *= beta
+            xt *= alpha
+            x += xt
+            np.multiply(z, beta, out=zr)
+            zt *= alpha
+            zr += zt
+            # z-update (projection) and dual update.
+            np.multiply(y, inv_rho, out=z)
+            z += zr
+            np.clip(z, lo, hi, out=z)
+            np.subtract(zr, z, out=tm)
+            tm *= rho_v
+            y += tm
             adapt = s.adaptive_rho and k % s.adaptive_rho_interval == 0
             if not (check or adapt):
                 continue
@@ -580,11 +850,24 @@ class AdmmWorkspace:
                 if r_prim <= eps_p and r_dual <= eps_d:
                     status = QPStatus.SOLVED
                     break
-                prim_cert = self.is_primal_infeasible(y - y_prev)
+                if (s.polish and s.early_polish_factor > 0
+                        and r_prim <= s.early_polish_factor * eps_p
+                        and r_dual <= s.early_polish_factor * eps_d):
+                    guess = self._active_guess(z, y)
+                    if guess[2] == last_key and guess[2] not in tried:
+                        tried.add(guess[2])
+                        polished = self._try_polish(guess)
+                        if polished is not None:
+                            status = QPStatus.SOLVED
+                            break
+                    last_key = guess[2]
+                np.subtract(y, y_prev, out=tm)
+                prim_cert = self.is_primal_infeasible(tm)
                 if prim_cert is not None:
                     status = QPStatus.PRIMAL_INFEASIBLE
                     break
-                dual_cert = self.is_dual_infeasible(x - x_prev)
+                np.subtract(x, x_prev, out=tn)
+                dual_cert = self.is_dual_infeasible(tn)
                 if dual_cert is not None:
                     status = QPStatus.DUAL_INFEASIBLE
                     break
@@ -593,28 +876,51 @@ class AdmmWorkspace:
         if status is QPStatus.MAX_ITER and r_prim <= 10 * eps_p and r_dual <= 10 * eps_d:
             status = QPStatus.SOLVED_INACCURATE
         self.x, self.z, self.y = x, z, y
-        return self._result(status, k, r_prim, r_dual, prim_cert, dual_cert, rho_updates, t0)
+        if polished is None and s.polish and status in _POLISHABLE:
+            polished = self._try_polish(self._active_guess(z, y), no_worse=(r_prim, r_dual))
+            if polished is not None:
+                status = QPStatus.SOLVED
+        return self._result(status, k, r_prim, r_dual, prim_cert, dual_cert, rho_updates, t0,
+                            polished)
 
-    def _result(self, status, k, r_prim, r_dual, prim_cert, dual_cert, rho_updates, t0):
+    def _active_guess(self, z: np.ndarray, y: np.ndarray):
+        """Rows guessed active at their lower / upper bound from the scaled (z, y), as OSQP's
+        polish does, and a hashable key of the guess."""
+        lower = (z - self.l < -y) & np.isfinite(self.l)
+        upper = (self.u - z < y) & np.isfinite(self.u) & ~lower
+        return lower, upper, np.packbits(lower).tobytes() + np.packbits(upper).tobytes()
+
+    def _try_polish(self, guess, no_worse=None):
+        """Polish on ``guess`` (from `_active_guess`); see `_polish`.
+
+        Returns ``(x, y, z, r_prim, r_dual)`` unscaled when the polished point meets the
+        termination tolerances (and, with ``no_worse``, has residuals no larger than the
+        ADMM iterate's), else None.
+        """
+        out = _polish(self, guess[0], guess[1])
+        if out is None:
+            return None
+        x_p, y_p, z_p, rp, rd, eps_p, eps_d = out
+        if rp > eps_p or rd > eps_d:
+            return None
+        if no_worse is not None:
+            if rp > max(no_worse[0], 1e-9) * 1.0001 or rd > max(no_worse[1], 1e-9) * 1.0001:
+                return None
+        return x_p, y_p, z_p, rp, rd
+
+    def _result(self, status, k, r_prim, r_dual, prim_cert, dual_cert, rho_updates, t0,
+                polished=None):
         pb, sc = self.problem, self.scale
         x_u, y_u = self.unscaled_iterate()
         z_u = self.z / sc.E
-        polished = False
         if status is QPStatus.PRIMAL_INFEASIBLE:
             # Keep the ray in the iterate out of the next warm start.
             self.y = np.zeros_like(self.y)
         if status is QPStatus.DUAL_INFEASIBLE:
             self.x = np.zeros_like(self.x)
             self.z = np.zeros_like(self.z)
-        if self.settings.polish and status in (QPStatus.SOLVED, QPStatus.SOLVED_INACCURATE):
-            pol = _polish(pb, x_u, y_u, z_u, self.settings)
-            if pol is not None:
-                x_p, y_p = pol
-                rp, rd = pb.primal_residual(x_p), pb.dual_residual(x_p, y_p)
-                if rp <= max(r_prim, 1e-9) * 1.0001 and rd <= max(r_dual, 1e-9) * 1.0001:
-                    x_u, y_u, r_prim, r_dual, polished = x_p, y_p, rp, rd, True
-                    z_u = np.clip(pb.A @ x_u, pb.l, pb.u)
-                    status = QPStatus.SOLVED
+        if polished is not None:
+            x_u, y_u, z_u, r_prim, r_dual = polished
         obj = pb.objective(x_u)
         if status is QPStatus.PRIMAL_INFEASIBLE:
             obj = np.inf
@@ -625,39 +931,64 @@ class AdmmWorkspace:
             prim_res=float(r_prim), dual_res=float(r_dual), rho=self.rho,
             prim_inf_cert=prim_cert, dual_inf_cert=dual_cert,
             setup_time=self.setup_time, solve_time=time.perf_counter() - t0,
-            polished=polished, linear_solver=self.linear_solver, rho_updates=rho_updates,
+            polished=polished is not None, linear_solver=self.linear_solver,
+            rho_updates=rho_updates,
         )
 
 
-def _polish(pb: QPProblem, x, y, z, s: ADMMSettings):
-    """Solve the equality QP on the active set guessed from (z, y); None if it fails."""
-    lower = (z - pb.l < -y) & np.isfinite(pb.l)
-    upper = (pb.u - z < y) & np.isfinite(pb.u)
-    upper &= ~lower
-    act = np.flatnonzero(lower | upper)
-    b = np.where(lower[act], pb.l[act], pb.u[act])
-    Aa = pb.A[act]
-    n, na = pb.n, act.size
+def _amax(v: np.ndarray) -> float:
+    """``||v||_inf`` (0 for an empty vector) without ``np.max``'s keyword overhead."""
+    return float(np.abs(v).max()) if v.size else 0.0
+
+
+def _polish(ws: AdmmWorkspace, lower: np.ndarray, upper: np.ndarray):
+    """Solve the equality QP on the guessed active set (OSQP's polish), in scaled space.
+
+    With ``b`` the active bounds, the regularised KKT system ``[P + dI, Aa'; Aa, -dI]`` is
+    reduced to ``(P + dI + Aa'Aa / d) x = ...`` (``ya = (Aa x - b) / d``), which lives on K's
+    pattern, so it is assembled by `_KKTPattern.values` and factored banded like K; iterative
+    refinement against the unregularised system removes the effect of ``d``. Duals of the
+    wrong sign are set to 0, so that ``y`` lies in the normal cone of ``[l, u]`` at ``z``
+    (the active bound on active rows, the projection of A x elsewhere): the returned residuals
+    are then exactly the termination test of the ADMM iterate. Returns
+    ``(x, y, z, r_prim, r_dual, eps_prim, eps_dual)`` unscaled, or None on a failed solve.
+    """
+    s, sc, pb = ws.settings, ws.scale, ws.problem
     d = s.polish_delta
-    K = sp.bmat([[pb.P + d * sp.eye(n), Aa.T], [Aa, -d * sp.eye(na)]], format="csc")
-    Kexact = sp.bmat([[pb.P, Aa.T], [Aa, None]], format="csc") if na else sp.csc_matrix(pb.P)
-    rhs = np.concatenate([-pb.q, b])
+    act = lower | upper
+    b = np.where(lower, ws.l, np.where(upper, ws.u, 0.0))
+    r_act = act / d
     try:
-        lu = spla.splu(K)
-    except RuntimeError:
+        kkt = _KKTSolver(ws._pattern, ws._pattern.values(d, r_act),
+                         "lu" if ws._kkt.kind == "lu" else "banded")
+    except NotPositiveDefinite:
         return None
-    sol = lu.solve(rhs)
-    for _ in range(s.polish_refine_iter):
-        sol = sol + lu.solve(rhs - Kexact @ sol)
-    if not np.all(np.isfinite(sol)):
+    amv, atmv, pmv = ws._Amv, ws._ATmv, ws._Pmv
+    # Residuals of the exact system  P x + q + A'ya = 0,  Aa x = b  (ya zero off the set).
+    x = np.zeros(pb.n)
+    ya = np.zeros(pb.m)
+    for _ in range(1 + s.polish_refine_iter):
+        r1 = -(pmv(x) + ws.q + atmv(ya))
+        r2 = np.where(act, b - amv(x), 0.0)
+        dx = kkt.solve_exact(r1 + atmv(r2 * r_act))
+        dya = np.where(act, (amv(dx) - r2) / d, 0.0)
+        x += dx
+        ya += dya
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(ya))):
         return None
-    x_p = sol[:n]
-    y_p = np.zeros(pb.m)
-    y_p[act] = sol[n:]
-    # The guessed signs must be right for the polished point to be optimal.
-    if np.any(y_p[act][lower[act]] > 1e-9) or np.any(y_p[act][upper[act]] < -1e-9):
-        return None
-    return x_p, y_p
+    signed = ws.l != ws.u  # equality rows take duals of either sign
+    ya = np.where(lower & signed, np.minimum(ya, 0.0),
+                  np.where(upper & signed, np.maximum(ya, 0.0), ya))
+    x_u = sc.D * x
+    y_u = sc.E * ya / sc.c
+    Ax = ws._A_u(x_u)
+    z_u = np.where(act, b / sc.E, np.clip(Ax, pb.l, pb.u))
+    rp = _amax(Ax - z_u)
+    Px, ATy = ws._P_u(x_u), ws._AT_u(y_u)
+    rd = _amax(Px + pb.q + ATy)
+    eps_p = s.eps_abs + s.eps_rel * max(_amax(Ax), _amax(z_u))
+    eps_d = s.eps_abs + s.eps_rel * max(_amax(Px), _amax(ATy), ws._q_u_norm)
+    return x_u, y_u, z_u, rp, rd, eps_p, eps_d
 
 
 def _dump(problem: QPProblem, target: str, status: QPStatus) -> str:
@@ -703,7 +1034,7 @@ def solve_problem(problem: QPProblem, settings: ADMMSettings | None = None,
     settings = settings or ADMMSettings()
     try:
         ws = AdmmWorkspace(problem, settings)
-    except _NotPositiveDefinite as exc:
+    except NotPositiveDefinite as exc:
         res = _non_convex_result(problem, str(exc))
     else:
         if warm_start is not None:
@@ -846,7 +1177,7 @@ def program_to_qp(prog: MathematicalProgram,
     return problem, const, rows
 
 
-def _carrier_result(prog: MathematicalProgram, x: np.ndarray, cost: float,
+def carrier_result(prog: MathematicalProgram, x: np.ndarray, cost: float,
                     status: SolutionResult, result: MathematicalProgramResult | None):
     """A MathematicalProgramResult over ``prog``'s variables holding ``x`` and ``cost``.
 
@@ -867,6 +1198,9 @@ def _carrier_result(prog: MathematicalProgram, x: np.ndarray, cost: float,
     out.set_x_val(finite_x)
     out.set_solution_result(status)
     return out
+
+
+_carrier_result = carrier_result  # old private name, kept for existing importers
 
 
 def solve_program(prog: MathematicalProgram, initial_guess: np.ndarray | None = None,
@@ -909,7 +1243,7 @@ def solve_program(prog: MathematicalProgram, initial_guess: np.ndarray | None = 
     if ws is None:
         try:
             ws = AdmmWorkspace(problem, settings)
-        except _NotPositiveDefinite as exc:
+        except NotPositiveDefinite as exc:
             ws = None
             qres = _non_convex_result(problem, str(exc))
     if ws is not None:
@@ -923,7 +1257,7 @@ def solve_program(prog: MathematicalProgram, initial_guess: np.ndarray | None = 
     t2 = time.perf_counter()
     drake_status = _STATUS_TO_DRAKE[qres.status]
     cost = qres.obj_val + const if np.isfinite(qres.obj_val) else qres.obj_val
-    out = _carrier_result(prog, qres.x, cost, drake_status, result)
+    out = carrier_result(prog, qres.x, cost, drake_status, result)
     details = AdmmDetails(result=qres, problem=problem, rows=rows, drake_status=drake_status,
                           extract_time=t1 - t0, carrier_time=time.perf_counter() - t2)
     return out, details

@@ -65,6 +65,13 @@ def _as_vector(name: str, v: Any, size: int, fill: float, allow_inf: bool) -> np
     return arr.copy()
 
 
+def _check_bounds(l: np.ndarray, u: np.ndarray) -> None:
+    bad = np.flatnonzero(l > u)
+    if bad.size:
+        i = int(bad[0])
+        raise ProblemError(f"l <= u is required on every row; got l[{i}] = {l[i]} > u[{i}] = {u[i]}")
+
+
 @dataclass(eq=False)
 class QPProblem:
     """A convex QP ``min 1/2 x'Px + q'x  s.t.  l <= A x <= u``, validated on construction.
@@ -105,12 +112,23 @@ class QPProblem:
         self.A = _as_sparse("A", self.A, (m, n))
         self.l = _as_vector("l", self.l, m, -np.inf, allow_inf=True)
         self.u = _as_vector("u", self.u, m, np.inf, allow_inf=True)
-        bad = np.flatnonzero(self.l > self.u)
-        if bad.size:
-            i = int(bad[0])
-            raise ProblemError(
-                f"l <= u is required on every row; got l[{i}] = {self.l[i]} > u[{i}] = {self.u[i]}"
-            )
+        _check_bounds(self.l, self.u)
+
+    def with_vectors(self, q: Any = None, l: Any = None, u: Any = None) -> QPProblem:
+        """A copy with ``q``, ``l`` and/or ``u`` replaced (None keeps the current one).
+
+        The matrices are shared, not copied or re-validated (they already were), so this is
+        the cheap path for re-solves that only move vectors (SQP trust-region retries).
+        Raises ProblemError on a wrong size, NaN, infinite q or ``l > u``.
+        """
+        out = object.__new__(QPProblem)
+        out.P, out.A = self.P, self.A
+        m = self.m
+        out.q = self.q if q is None else _as_vector("q", q, self.n, 0.0, allow_inf=False)
+        out.l = self.l if l is None else _as_vector("l", l, m, -np.inf, allow_inf=True)
+        out.u = self.u if u is None else _as_vector("u", u, m, np.inf, allow_inf=True)
+        _check_bounds(out.l, out.u)
+        return out
 
     @property
     def n(self) -> int:
