@@ -1,8 +1,16 @@
-"""Time per QP solve on a path-like QP: ccdrake ADMM vs Drake's OSQP and Clarabel.
+"""Time per QP solve: ccdrake ADMM vs Drake's OSQP and Clarabel, on a synthetic path QP and
+on the QPs recorded from real SQP runs (tests/data/qps).
 
 Run by hand (not a test)::
 
     python benchmarks/bench_admm.py [--T 32] [--n 7] [--collisions 100] [--repeats 20]
+    python benchmarks/bench_admm.py --recorded [DIR_OR_GLOB] [--repeats 5]
+
+``--recorded`` solves each ``.npz`` (default: tests/data/qps/*.npz) cold with the settings the
+SQP uses (``SQPSettings().admm``: eps 1e-5, polish) and with OSQP (same eps, polishing) and
+Clarabel (defaults) through a MathematicalProgram built once per QP (so program construction
+is not timed), and prints per-QP medians, iterations, the objective gap to Clarabel and the
+ratios ours/OSQP and ours/Clarabel of the summed times, all from this one process.
 
 The QP is `ccdrake.solvers.qp.make_path_qp` (T waypoints x n joints, block tridiagonal P,
 one-waypoint collision rows, joint-limit rows, start/goal equalities). "warm" solves a copy
@@ -17,15 +25,21 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import glob
+import os
 import platform
 import statistics
 import time
+from pathlib import Path
 
 import numpy as np
 from pydrake.solvers import ClarabelSolver, MathematicalProgram, OsqpSolver, SolverOptions
 
 from ccdrake.solvers.admm import AdmmSolver, ADMMSettings, AdmmWorkspace, solve_problem
 from ccdrake.solvers.qp import QPProblem, make_path_qp
+from ccdrake.solvers.sqp import SQPSettings
+
+RECORDED = Path(__file__).resolve().parent.parent / "tests" / "data" / "qps"
 
 
 def _program(pb: QPProblem):
@@ -45,14 +59,56 @@ def _median_ms(fn, repeats: int) -> tuple[float, object]:
     return 1e3 * statistics.median(times), out
 
 
+def recorded(pattern: str, repeats: int) -> None:
+    """Per-QP table and summed-time ratios on recorded QPs (see the module docstring)."""
+    files = sorted(glob.glob(os.path.join(pattern, "*.npz") if os.path.isdir(pattern)
+                             else pattern))
+    if not files:
+        raise SystemExit(f"no .npz QP files at {pattern!r}")
+    settings = SQPSettings().admm
+    osqp_opts = SolverOptions()
+    for k in ("eps_abs", "eps_rel"):
+        osqp_opts.SetOption(OsqpSolver.id(), k, settings.eps_abs)
+    osqp_opts.SetOption(OsqpSolver.id(), "max_iter", 20000)
+    osqp_opts.SetOption(OsqpSolver.id(), "polishing", 1)
+    osqp, clarabel = OsqpSolver(), ClarabelSolver()
+    head = (f"{'qp':34s} {'n':>4s} {'m':>4s} {'ours ms':>8s} {'it':>5s} {'kind':>6s} "
+            f"{'pol':>3s} {'osqp ms':>8s} {'it':>5s} {'clar ms':>8s} {'ours/osqp':>9s} "
+            f"{'|dobj|':>8s}")
+    print(f"recorded QPs: {len(files)} from {pattern}; median of {repeats}; "
+          f"{platform.processor() or platform.machine()}, python {platform.python_version()}")
+    print(head)
+    print("-" * len(head))
+    tot = np.zeros(3)
+    for f in files:
+        pb = QPProblem.load(f)
+        prog, _, _ = _program(pb)
+        t_a, r = _median_ms(lambda: solve_problem(pb, settings), repeats)
+        t_o, ro = _median_ms(lambda: osqp.Solve(prog, None, osqp_opts), repeats)
+        t_c, rc = _median_ms(lambda: clarabel.Solve(prog), repeats)
+        tot += (t_a, t_o, t_c)
+        ref = rc.get_optimal_cost()
+        gap = abs(r.obj_val - ref) / max(1.0, abs(ref))
+        print(f"{os.path.basename(f)[:34]:34s} {pb.n:4d} {pb.m:4d} {t_a:8.2f} {r.iterations:5d} "
+              f"{r.linear_solver:>6s} {int(r.polished):3d} {t_o:8.2f} "
+              f"{ro.get_solver_details().iter:5d} {t_c:8.2f} {t_a / t_o:9.2f} {gap:8.1e}")
+    print(f"sum ms: ours {tot[0]:.1f}  osqp {tot[1]:.1f}  clarabel {tot[2]:.1f}  ->  "
+          f"ours/osqp {tot[0] / tot[1]:.2f}  ours/clarabel {tot[0] / tot[2]:.2f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--recorded", nargs="?", const=str(RECORDED), default=None,
+                    help="folder or glob of recorded QP .npz files (default tests/data/qps)")
     ap.add_argument("--T", type=int, default=32)
     ap.add_argument("--n", type=int, default=7)
     ap.add_argument("--collisions", type=int, default=100)
     ap.add_argument("--repeats", type=int, default=20)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
+    if args.recorded is not None:
+        recorded(args.recorded, args.repeats)
+        return
 
     pb = make_path_qp(args.T, args.n, args.collisions, seed=args.seed)
     q2 = pb.q + 1e-3 * np.random.default_rng(args.seed + 1).standard_normal(pb.n)
@@ -61,7 +117,7 @@ def main() -> None:
     rows = []
 
     # Ours, core API.
-    for ls in ("banded", "lu"):
+    for ls in ("dense", "banded", "lu"):
         s = dataclasses.replace(settings, linear_solver=ls)
         t_cold, r_cold = _median_ms(lambda: solve_problem(pb, s), args.repeats)
         ws = AdmmWorkspace(pb, s)

@@ -384,15 +384,17 @@ class CollisionModel:
             return (1 - a) * f.value(s1) + a * f.value(s2), w1[:, None] * g1 + w2[:, None] * g2
 
         vsets = verts[t_idx, p_idx]
+        far = f.threshold(reach)
         x, _, grad_x, lam, _, _ = frank_wolfe_min(
-            fun, vsets, gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter
+            fun, vsets, gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter,
+            stop_above=far,
         )
         # The value is the EXACT interpolated SDF at the minimiser found on the smoothed function
         # (an upper bound of the exact minimum, within about fw_smoothing of it); the gradient is
         # the smoothed one, which is consistent across neighbouring waypoints.
         val, _ = fun(x, None, 0.0)
         thr = f.threshold(d_hat)
-        keep = val <= f.threshold(reach)
+        keep = val <= far
         if not np.any(keep):
             return None
         t_idx, p_idx, x, val, grad_x, lam, vsets = (

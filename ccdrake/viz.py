@@ -90,19 +90,27 @@ class PlaybackSettings:
         for name in ("fps", "speed", "stage_duration", "max_continuation", "ray_tol"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise SettingsError(f"PlaybackSettings.{name} must be a finite number > 0; got {v!r}")
+                raise SettingsError(
+                    f"PlaybackSettings.{name} must be a finite number > 0; got {v!r}"
+                )
         for name in ("min_duration", "hold"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-                raise SettingsError(f"PlaybackSettings.{name} must be a finite number >= 0 (s); got {v!r}")
+                raise SettingsError(
+                    f"PlaybackSettings.{name} must be a finite number >= 0 (s); got {v!r}"
+                )
         if not (isinstance(self.ghosts, int) and 0 <= self.ghosts <= 50):
-            raise SettingsError(f"PlaybackSettings.ghosts must be an int in [0, 50]; got {self.ghosts!r}")
+            raise SettingsError(
+                f"PlaybackSettings.ghosts must be an int in [0, 50]; got {self.ghosts!r}"
+            )
         if self.role not in ("illustration", "proximity"):
             raise SettingsError(
                 f"PlaybackSettings.role must be 'illustration' or 'proximity'; got {self.role!r}"
             )
         if not (isinstance(self.n_rays, int) and self.n_rays >= 20):
-            raise SettingsError(f"PlaybackSettings.n_rays must be an int >= 20; got {self.n_rays!r}")
+            raise SettingsError(
+                f"PlaybackSettings.n_rays must be an int >= 20; got {self.n_rays!r}"
+            )
 
     def as_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -188,7 +196,9 @@ def interpolated_leaf_object(
     if radius < 0.0:
         log.warning(
             "leaf %s does not intersect its parent %s (gap %.3g m): no interpolated object",
-            leaf.name or "?", parent.name or "?", -radius,
+            leaf.name or "?",
+            parent.name or "?",
+            -radius,
         )
         return None
     c_leaf, _ = _chebyshev_center(leaf)
@@ -203,7 +213,7 @@ def interpolated_leaf_object(
     # Rays: g(center) < 0 and g > 0 beyond every leaf vertex; bisect the sign change.
     dirs = sphere_directions(int(n_rays))
     hi_t = 1.01 * extent + tol
-    n_iter = max(1, int(math.ceil(math.log2(hi_t / tol))))
+    n_iter = max(1, math.ceil(math.log2(hi_t / tol)))
     lo = np.zeros(dirs.shape[0])
     hi = np.full(dirs.shape[0], hi_t)
     for _ in range(n_iter):
@@ -225,7 +235,7 @@ def interpolated_leaf_object(
         p_out = np.where(swap[:, None], leaf.vertices[ea], leaf.vertices[eb])
         length = float(np.linalg.norm(p_out - p_in, axis=1).max())
         u_lo, u_hi = np.zeros(p_in.shape[0]), np.ones(p_in.shape[0])
-        for _ in range(max(1, int(math.ceil(math.log2(max(length, tol) / tol))))):
+        for _ in range(max(1, math.ceil(math.log2(max(length, tol) / tol)))):
             u = 0.5 * (u_lo + u_hi)
             ok = sdf_alpha(p_in + u[:, None] * (p_out - p_in)) <= 0.0
             u_lo = np.where(ok, u, u_lo)
@@ -387,21 +397,24 @@ def make_playback(
     qs: list[np.ndarray] = []
     segments: list[Segment] = []
     frame = 0
-    shown = [
-        (i, s) for i, s in enumerate(stages or ()) if getattr(s, "path", None) is not None
-    ] if show_interpolation else []
+    shown = (
+        [(i, s) for i, s in enumerate(stages or ()) if getattr(s, "path", None) is not None]
+        if show_interpolation
+        else []
+    )
     if shown:
         sets = _stage_sets([s for _, s in shown], n_objects)
         per = min(st.stage_duration, st.max_continuation / len(shown))
-        n_stage = max(2, int(round(per * fps)))
+        n_stage = max(2, round(per * fps))
         for j, ((i, s), (fixed, pending, pairs)) in enumerate(zip(shown, sets)):
             SP = _as_path(s.path, n_dof, f"stage {i} path")
             ghosts = resample(SP, st.ghosts) if st.ghosts else np.zeros((0, n_dof))
             where = f"leaf set {s.leaf_set + 1}, " if s.leaf_set is not None else ""
             label = f"stage {j + 1}/{len(shown)}: {s.kind}, {where}alpha {s.alpha:.2f}"
             segments.append(
-                Segment("stage", label, frame, n_stage, i, float(s.alpha), fixed, pending, pairs,
-                        ghosts)
+                Segment(
+                    "stage", label, frame, n_stage, i, float(s.alpha), fixed, pending, pairs, ghosts
+                )
             )
             qs.append(resample(SP, n_stage))
             frame += n_stage
@@ -410,17 +423,24 @@ def make_playback(
         play = max(st.min_duration, length / st.speed)
     else:
         if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
-            raise SettingsError(f"duration must be a finite number of seconds > 0; got {duration!r}")
+            raise SettingsError(
+                f"duration must be a finite number of seconds > 0; got {duration!r}"
+            )
         play = float(duration)
-    n_hold = int(round(st.hold * fps))
-    n_play = max(2, int(round(play * fps)) + 1)
+    n_hold = round(st.hold * fps)
+    n_play = max(2, round(play * fps) + 1)
     n_final = n_hold + n_play + n_hold
     qs.append(np.repeat(P[:1], n_hold, axis=0))
     qs.append(resample(P, n_play))
     qs.append(np.repeat(P[-1:], n_hold, axis=0))
     segments.append(
-        Segment("path", f"final path ({P.shape[0]} waypoints, {length:.2f} rad)", frame, n_final,
-                fixed=tuple(range(n_objects or 0)))
+        Segment(
+            "path",
+            f"final path ({P.shape[0]} waypoints, {length:.2f} rad)",
+            frame,
+            n_final,
+            fixed=tuple(range(n_objects or 0)),
+        )
     )
     return Playback(fps, np.vstack(qs), tuple(segments))
 
@@ -453,9 +473,13 @@ def _robot_geometry(robot, role: str) -> _RobotGeometry:
     wanted = Role.kIllustration if role == "illustration" else Role.kProximity
     ids = [g for g in insp.GetAllGeometryIds(wanted) if insp.GetFrameId(g) != insp.world_frame_id()]
     if not ids and wanted == Role.kIllustration:
-        log.info("the %s robot has no illustration geometry; drawing its collision shapes", robot.name)
+        log.info(
+            "the %s robot has no illustration geometry; drawing its collision shapes", robot.name
+        )
         wanted = Role.kProximity
-        ids = [g for g in insp.GetAllGeometryIds(wanted) if insp.GetFrameId(g) != insp.world_frame_id()]
+        ids = [
+            g for g in insp.GetAllGeometryIds(wanted) if insp.GetFrameId(g) != insp.world_frame_id()
+        ]
     bodies, index, items = [], {}, []
     default = Rgba(*DEFAULT_ROBOT_RGBA)
     for gid in ids:
@@ -646,15 +670,21 @@ def animate(
                 if key in interp_paths:
                     continue
                 mesh = interpolated_leaf_object(
-                    objects[parent], objects[leaf], min(max(seg.alpha, 0.0), 1.0),
-                    shaping=shaping, n_rays=st.n_rays, tol=st.ray_tol,
+                    objects[parent],
+                    objects[leaf],
+                    min(max(seg.alpha, 0.0), 1.0),
+                    shaping=shaping,
+                    n_rays=st.n_rays,
+                    tol=st.ray_tol,
                 )
                 p = None
                 if mesh is not None:
                     p = f"{ROOT}/interp/{len(interp_paths)}"
                     _draw_convex(mc, p, mesh, LEAF_RGBA)
                 interp_paths[key] = p
-        log.info("%d interpolated leaf objects in %.2f s", len(interp_paths), time.perf_counter() - t0)
+        log.info(
+            "%d interpolated leaf objects in %.2f s", len(interp_paths), time.perf_counter() - t0
+        )
 
     # Robot motion: every body's pose at every frame.
     anim = MeshcatAnimation(pb.fps)
@@ -689,7 +719,9 @@ def animate(
             for i in range(len(objects)):
                 state[f"{ROOT}/pieces/{i}"] = on_stage and i in fixed
                 state[f"{ROOT}/pending/{i}"] = on_stage and i in pending
-            current = {(p, q, round(seg.alpha, 9)) for p, q in seg.interpolated} if on_stage else set()
+            current = (
+                {(p, q, round(seg.alpha, 9)) for p, q in seg.interpolated} if on_stage else set()
+            )
             for key, p in interp_paths.items():
                 if p is not None:
                     state[p] = key in current
@@ -715,7 +747,7 @@ def animate(
 
 # ---------------------------------------------------------------------------- static HTML
 _EXTERNAL_REF = re.compile(
-    r"<(?:script|link|img|iframe)\b[^>]*\b(?:src|href)\s*=\s*[\"']?\s*(?:https?:)?//", re.I
+    r"<(?:script|link|img|iframe)\b[^>]*\b(?:src|href)\s*=\s*[\"']?\s*(?:https?:)?//", re.IGNORECASE
 )
 
 
@@ -746,7 +778,9 @@ def export_html(scene, path, out_html, **options) -> Path:
         del mc
     refs = external_references(html)
     if refs:
-        log.warning("the exported page loads %d resource(s) from the network: %s", len(refs), refs[:3])
+        log.warning(
+            "the exported page loads %d resource(s) from the network: %s", len(refs), refs[:3]
+        )
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(html, encoding="utf-8")
@@ -777,7 +811,9 @@ def _decomposition_for(result, scene):
     if expected and len(objects) != expected:
         log.warning(
             "the decomposition has %d objects but the result was planned with %d: "
-            "showing the path without the continuation", len(objects), expected,
+            "showing the path without the continuation",
+            len(objects),
+            expected,
         )
         return None
     return objects
@@ -822,14 +858,14 @@ def view_result(
         objects = _decomposition_for(result, scene)
         if objects is None:
             stages = None
-    options = dict(
-        robot=robot,
-        stages=stages,
-        objects=objects,
-        show_interpolation=show_interpolation,
-        shaping=_shaping_from_settings(result.settings or {}),
-        settings=settings,
-    )
+    options = {
+        "robot": robot,
+        "stages": stages,
+        "objects": objects,
+        "show_interpolation": show_interpolation,
+        "shaping": _shaping_from_settings(result.settings or {}),
+        "settings": settings,
+    }
     if html is not None:
         return export_html(scene, result.path, html, **options)
     if meshcat is None:

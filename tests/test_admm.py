@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,6 +20,7 @@ from pydrake.solvers import (
 import ccdrake.solvers.admm as mut
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.solvers.qp import QPProblem, QPStatus, make_path_qp
+from ccdrake.solvers.sqp import SQPSettings
 
 TIGHT = mut.ADMMSettings(eps_abs=1e-8, eps_rel=1e-8, max_iter=20000)
 
@@ -347,3 +349,129 @@ def test_solver_interface_reuses_workspace_across_sqp_like_solves():
     assert r.is_success()
     assert solver._cache["ws"].factorizations == 1
     assert second.iterations < first.iterations
+
+
+# --------------------------------------------------------------------------------------------
+# QPs recorded from real SQP iterations (SQPSettings(dump_qps_to=...)) of ccdrake.plan on the
+# "car_gap" scene and on "tool-extraction" (seed 0, Franka): early and late SQP iterations,
+# with and without active elastic slacks. Stored compressed by QPProblem.save(compressed=True).
+# --------------------------------------------------------------------------------------------
+
+QP_DIR = Path(__file__).parent / "data" / "qps"
+RECORDED = sorted(p.name for p in QP_DIR.glob("*.npz"))
+SQP_ADMM = SQPSettings().admm  # the settings the SQP solves its QPs with
+
+
+def _osqp_tight() -> SolverOptions:
+    opts = SolverOptions()
+    for k in ("eps_abs", "eps_rel"):
+        opts.SetOption(OsqpSolver.id(), k, 1e-7)
+    opts.SetOption(OsqpSolver.id(), "max_iter", 100000)
+    opts.SetOption(OsqpSolver.id(), "polishing", 1)
+    return opts
+
+
+def test_recorded_qps_are_present_and_small():
+    assert len(RECORDED) >= 10
+    assert {n.split("_0")[0] for n in RECORDED} == {"car_gap", "tool_extraction"}
+    assert sum((QP_DIR / n).stat().st_size for n in RECORDED) < 300_000
+
+
+@pytest.mark.parametrize("name", RECORDED)
+def test_recorded_qp_matches_osqp_and_clarabel(name):
+    pb = QPProblem.load(QP_DIR / name)
+    res = mut.solve_problem(pb, SQP_ADMM)
+    assert res.status is QPStatus.SOLVED
+    prog, x = to_program(pb)
+    refs = {"clarabel": ClarabelSolver().Solve(prog),
+            "osqp": OsqpSolver().Solve(prog, None, _osqp_tight())}
+    for which, r in refs.items():
+        assert r.is_success(), which
+        obj = r.get_optimal_cost()
+        assert abs(res.obj_val - obj) <= 1e-4 * max(1.0, abs(obj)), which
+    assert pb.primal_residual(res.x) < 1e-5
+    assert res.obj_val == pytest.approx(pb.objective(res.x))
+
+
+def test_recorded_qp_linear_solvers_agree():
+    pb = QPProblem.load(QP_DIR / "car_gap_001_0000.npz")
+    out = {ls: mut.solve_problem(pb, dataclasses.replace(SQP_ADMM, linear_solver=ls))
+           for ls in ("dense", "banded", "lu")}
+    for ls, r in out.items():
+        assert r.status is QPStatus.SOLVED and r.linear_solver == ls
+        assert abs(r.obj_val - out["lu"].obj_val) <= 1e-7 * max(1.0, abs(out["lu"].obj_val))
+    # Same arithmetic path up to rounding: the ADMM iterations agree too.
+    assert out["dense"].iterations == out["banded"].iterations
+
+
+def test_early_polish_stops_before_admm_converges():
+    pb = QPProblem.load(QP_DIR / "car_gap_002_0001.npz")
+    early = mut.solve_problem(pb, SQP_ADMM)
+    late = mut.solve_problem(pb, dataclasses.replace(SQP_ADMM, early_polish_factor=0.0))
+    assert early.status is QPStatus.SOLVED and early.polished
+    assert late.status is QPStatus.SOLVED
+    assert early.iterations < late.iterations
+    assert early.prim_res <= 1e-5 and early.dual_res <= 1e-5 * 10
+    assert abs(early.obj_val - late.obj_val) <= 1e-5 * max(1.0, abs(late.obj_val))
+    # The polished duals certify optimality: stationarity and the sign of each active row.
+    assert pb.dual_residual(early.x, early.y) == pytest.approx(early.dual_res, abs=1e-12)
+    Ax = pb.A @ early.x
+    assert np.all(early.y[Ax < pb.u - 1e-7] <= 1e-12)
+    assert np.all(early.y[Ax > pb.l + 1e-7] >= -1e-12)
+
+
+def test_recorded_qp_workspace_vector_update_matches_fresh_solve():
+    pb = QPProblem.load(QP_DIR / "car_gap_001_0005.npz")
+    ws = mut.AdmmWorkspace(pb, SQP_ADMM)
+    assert ws.solve().status is QPStatus.SOLVED
+    u2 = pb.u * 0.5 + 0.5 * np.maximum(pb.l, -1e3)  # a trust-region shrink
+    u2 = np.maximum(u2, pb.l)
+    ws.update(u=u2)
+    assert ws.factorizations == 1
+    again = ws.solve()
+    fresh = mut.solve_problem(pb.with_vectors(u=u2), SQP_ADMM)
+    assert again.status is QPStatus.SOLVED and fresh.status is QPStatus.SOLVED
+    assert abs(again.obj_val - fresh.obj_val) <= 1e-5 * max(1.0, abs(fresh.obj_val))
+
+
+def test_with_vectors_validates_and_shares_matrices():
+    pb = random_qp(1)
+    q2 = pb.q + 1.0
+    pb2 = pb.with_vectors(q=q2)
+    assert pb2.P is pb.P and pb2.A is pb.A and pb2.l is pb.l
+    np.testing.assert_array_equal(pb2.q, q2)
+    with pytest.raises(ProblemError, match="l <= u"):
+        pb.with_vectors(l=pb.u + 1.0)
+    with pytest.raises(ProblemError, match="q must have .size"):
+        pb.with_vectors(q=np.zeros(pb.n + 1))
+
+
+def test_compressed_save_roundtrip(tmp_path):
+    pb = QPProblem.load(QP_DIR / "tool_extraction_001_0006.npz")
+    pb.save(tmp_path / "plain.npz")
+    pb.save(tmp_path / "small.npz", compressed=True)
+    assert (tmp_path / "small.npz").stat().st_size < (tmp_path / "plain.npz").stat().st_size
+    back = QPProblem.load(tmp_path / "small.npz")
+    assert (back.A != pb.A).nnz == 0 and (back.P != pb.P).nnz == 0
+    np.testing.assert_array_equal(back.u, pb.u)
+
+
+def test_public_names_and_kept_aliases():
+    assert mut._NotPositiveDefinite is mut.NotPositiveDefinite
+    assert mut._carrier_result is mut.carrier_result
+    with pytest.raises(mut.NotPositiveDefinite):
+        mut.AdmmWorkspace(QPProblem(P=np.diag([1.0, -1.0]), q=np.zeros(2), A=np.eye(2),
+                                    l=-np.ones(2), u=np.ones(2)))
+
+
+@pytest.mark.parametrize(
+    "field_, value, match",
+    [
+        ("early_polish_factor", -1.0, "early_polish_factor must be a finite float >= 0"),
+        ("dense_max_n", -1, "dense_max_n must be an int >= 0"),
+        ("linear_solver", "qdldl", r"linear_solver must be one of \('auto', 'banded', 'dense'"),
+    ],
+)
+def test_new_settings_validation(field_, value, match):
+    with pytest.raises(SettingsError, match=match):
+        mut.ADMMSettings(**{field_: value})

@@ -301,6 +301,7 @@ def frank_wolfe_min(
     gap_tol: float = 1e-6,
     max_iter: int = 40,
     grid: tuple[float, ...] = tuple(0.4 ** np.arange(10)),
+    stop_above: float = np.inf,
 ):
     """Minimise a convex ``fun`` over conv(va[m]) for every m by pairwise Frank-Wolfe.
 
@@ -315,7 +316,8 @@ def frank_wolfe_min(
     (inside an object) and where the exponential shaping curves steeply; if no
     grid step decreases the value, the classic Frank-Wolfe direction towards the best vertex is
     tried the same way, and a pair that neither improves stops. The duality gap
-    ``grad . (x - s)`` bounds ``value - min`` where ``fun`` is differentiable.
+    ``grad . (x - s)`` bounds ``value - min`` where ``fun`` is differentiable; a pair whose lower
+    bound ``value - gap`` exceeds ``stop_above`` is certainly out of interest and stops early.
     Returns (x (M, 3), value (M,), grad (M, 3), weights (M, K), gap (M,), iterations (M,)).
     """
     m, k, _ = va.shape
@@ -351,7 +353,7 @@ def frank_wolfe_min(
         s = np.argmin(s_dot, axis=1)
         r = np.arange(act.size)
         gap[act] = np.einsum("mj,mj->m", x[act], grad[act]) - s_dot[r, s]
-        done = gap[act] <= gap_tol
+        done = (gap[act] <= gap_tol) | (val[act] - gap[act] > stop_above)
         active[act[done]] = False
         keep = ~done
         act, s, s_dot, r = act[keep], s[keep], s_dot[keep], np.arange(int(keep.sum()))

@@ -156,9 +156,10 @@ class QPProblem:
         r = self.P @ x + self.q + self.A.T @ y
         return float(np.max(np.abs(r))) if r.size else 0.0
 
-    def save(self, path: str | os.PathLike) -> None:
-        """Write the problem to ``path`` (.npz, sparse matrices as CSC triplets)."""
-        np.savez(
+    def save(self, path: str | os.PathLike, compressed: bool = False) -> None:
+        """Write the problem to ``path`` (.npz, sparse matrices as CSC triplets; zip-deflated
+        with ``compressed``, e.g. for recorded test data)."""
+        (np.savez_compressed if compressed else np.savez)(
             path,
             n=self.n,
             m=self.m,
