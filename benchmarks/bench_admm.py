@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.solvers import ClarabelSolver, MathematicalProgram, OsqpSolver, SolverOptions
 
-from ccdrake.solvers.admm import AdmmSolver, ADMMSettings, AdmmWorkspace, solve_problem
+from ccdrake.solvers.admm import ADMMSettings, AdmmSolver, AdmmWorkspace, solve_problem
 from ccdrake.solvers.qp import QPProblem, make_path_qp
 from ccdrake.solvers.sqp import SQPSettings
 
@@ -83,9 +83,9 @@ def recorded(pattern: str, repeats: int) -> None:
     for f in files:
         pb = QPProblem.load(f)
         prog, _, _ = _program(pb)
-        t_a, r = _median_ms(lambda: solve_problem(pb, settings), repeats)
-        t_o, ro = _median_ms(lambda: osqp.Solve(prog, None, osqp_opts), repeats)
-        t_c, rc = _median_ms(lambda: clarabel.Solve(prog), repeats)
+        t_a, r = _median_ms(lambda pb=pb: solve_problem(pb, settings), repeats)
+        t_o, ro = _median_ms(lambda prog=prog: osqp.Solve(prog, None, osqp_opts), repeats)
+        t_c, rc = _median_ms(lambda prog=prog: clarabel.Solve(prog), repeats)
         tot += (t_a, t_o, t_c)
         ref = rc.get_optimal_cost()
         gap = abs(r.obj_val - ref) / max(1.0, abs(ref))

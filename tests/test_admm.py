@@ -382,7 +382,7 @@ def test_recorded_qp_matches_osqp_and_clarabel(name):
     pb = QPProblem.load(QP_DIR / name)
     res = mut.solve_problem(pb, SQP_ADMM)
     assert res.status is QPStatus.SOLVED
-    prog, x = to_program(pb)
+    prog, _ = to_program(pb)
     refs = {"clarabel": ClarabelSolver().Solve(prog),
             "osqp": OsqpSolver().Solve(prog, None, _osqp_tight())}
     for which, r in refs.items():

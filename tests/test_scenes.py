@@ -520,7 +520,7 @@ def test_matrix_to_quaternion_all_branches():
 def test_the_documented_example_loads(tmp_path):
     from pathlib import Path
 
-    doc = (Path(__file__).resolve().parents[1] / "docs" / "scene_format.md").read_text()
+    doc = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     text = re.search(r"```yaml\n(.*?)```", doc, re.DOTALL).group(1)
     (tmp_path / "meshes").mkdir()
     (tmp_path / "meshes" / "wedge.obj").write_text((mut.data_dir() / "wedge.obj").read_text())

@@ -2,7 +2,7 @@
 
 Public entry points:
 
-- ``load(path_or_name, seed=None) -> Scene``: a ``.yaml`` scene file (docs/scene_format.md) or
+- ``load(path_or_name, seed=None) -> Scene``: a ``.yaml`` scene file (README.md, "Scene files") or
   the name of a registered generator (``generator_names()``).
 - ``from_moveit(scene_yaml, request_yaml) -> Scene``: a moveit_msgs PlanningScene plus
   MotionPlanRequest pair (MotionBenchMaker's format).

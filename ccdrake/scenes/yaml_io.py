@@ -1,6 +1,6 @@
 """The YAML scene format: parse and check a scene file, write one back.
 
-The format is documented in ``docs/scene_format.md``. Every error names the file, the key (a
+The format is documented in ``README.md, "Scene files"``. Every error names the file, the key (a
 dotted path such as ``obstacles[2].pose.quaternion``) and the offending value, so a user can fix
 the file without reading code.
 
@@ -381,7 +381,7 @@ def scene_from_dict(
 
     Parameters
     ----------
-    d : the mapping, as in docs/scene_format.md (or as written by :func:`scene_to_dict`).
+    d : the mapping, as in README.md, "Scene files" (or as written by :func:`scene_to_dict`).
     source : file path or label used in error messages and stored as ``Scene.source``.
     base_dir : folder relative mesh paths resolve against (default: the folder of ``source``
         when it is an existing file).
@@ -591,7 +591,7 @@ def scene_to_dict(scene: Scene) -> dict:
 
 
 def load_yaml(path: str | Path, *, seed: int | None = None, check_states: bool = True) -> Scene:
-    """Read and check a YAML scene file (see docs/scene_format.md).
+    """Read and check a YAML scene file (see README.md, "Scene files").
 
     ``check_states`` also checks start and goal against the robot's joint limits and for
     collision (needs ccdrake.robots / ccdrake.validate, hence pydrake; skipped while they are

@@ -43,6 +43,18 @@ SubADMM parallelises. When K is not banded (a dense row, a general QP) the solve
 to a sparse LU
 (``scipy.sparse.linalg.splu``). Non-convexity (P not PSD) shows up as a failed Cholesky.
 
+Speed on the SQP's QPs (n ~ 90-430)
+-----------------------------------
+At these sizes Python overhead, not arithmetic, is the cost, so: K is assembled from a
+precomputed pattern (`_KKTPattern`: one ``bincount`` per refactorization); "auto" uses the
+explicit inverse of K for n <= ``dense_max_n`` (one ``dgemv`` per x-update), else LAPACK
+``dpbtrf``/``dpbtrs`` called directly, else LU; products with A, A' and P call scipy's
+compiled ``csr_matvec`` directly; the iteration runs fused on preallocated buffers; Ruiz stops
+once equilibrated. With ``polish`` the polish is also tried at checks once the residuals are
+within ``early_polish_factor`` of the tolerances and the guessed active set is stable, and its
+point is accepted only if it meets the same termination test (its duals are projected on the
+normal cone of [l, u], so the test is the ADMM one, with exact complementarity).
+
 Drake front end
 ---------------
 `AdmmSolver` subclasses ``pydrake.solvers.SolverInterface`` so a ``MathematicalProgram`` with
@@ -67,10 +79,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from scipy.linalg import lapack as _lapack
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-
 from pydrake.solvers import (
     ClpSolver,
     MathematicalProgram,
@@ -80,7 +90,7 @@ from pydrake.solvers import (
     SolverInterface,
     SolverOptions,
 )
-
+from scipy.linalg import lapack as _lapack
 
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.solvers.qp import QPProblem, QPResult, QPStatus
@@ -903,9 +913,9 @@ class AdmmWorkspace:
         x_p, y_p, z_p, rp, rd, eps_p, eps_d = out
         if rp > eps_p or rd > eps_d:
             return None
-        if no_worse is not None:
-            if rp > max(no_worse[0], 1e-9) * 1.0001 or rd > max(no_worse[1], 1e-9) * 1.0001:
-                return None
+        if no_worse is not None and (rp > max(no_worse[0], 1e-9) * 1.0001
+                                     or rd > max(no_worse[1], 1e-9) * 1.0001):
+            return None
         return x_p, y_p, z_p, rp, rd
 
     def _result(self, status, k, r_prim, r_dual, prim_cert, dual_cert, rho_updates, t0,
