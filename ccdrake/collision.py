@@ -253,11 +253,8 @@ class CollisionModel:
             t_idx, p_idx, o_idx = only
         if t_idx.size == 0:
             return None
-        res = self._polytope_pairs(
-            verts[t_idx, p_idx], self.object_vertices[o_idx],
-            [self.robot.pieces[p].shape for p in p_idx], [self.objects[o] for o in o_idx],
-            poses, t_idx, p_idx,
-        )
+        res = self._polytope_pairs(verts[t_idx, p_idx], self.object_vertices[o_idx], poses, t_idx, p_idx,
+                                   obj_idx=o_idx)
         keep = res[0] <= reach
         return self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
                           FIXED, np.full(int(keep.sum()), d_hat))
@@ -325,20 +322,22 @@ class CollisionModel:
         return Contacts(t_idx, dist, thr, ga, np.full(R, kind), p_idx, o_idx, point, normal, t_idx + 1, gb)
 
     # ------------------------------------------------------------------ pieces of the query
-    def _polytope_pairs(self, va, vb, shapes_a, shapes_b, poses, t_idx, p_idx):
-        """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones."""
+    def _polytope_pairs(self, va, vb, poses, t_idx, p_idx, *, obj_idx=None, piece_b=None):
+        """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones.
+
+        A is robot piece ``p_idx`` at waypoint ``t_idx``; B is the world object ``obj_idx`` or the
+        robot piece ``piece_b`` at the same waypoint. Shapes are looked up only for overlaps.
+        """
         res, inter = gjk_distance(va, vb, rel_tol=self.settings.gjk_rel_tol)
-        dist, pa, normal = res.distance, res.point_a, res.normal
-        pb = res.point_b
+        dist, pa, normal, pb = res.distance, res.point_a, res.normal, res.point_b
+        pieces = self.robot.pieces
         for m in np.flatnonzero(inter):  # overlaps are rare on a feasible path
             X_wa = poses[t_idx[m], self.piece_body[p_idx[m]]]
-            sb = shapes_b[m]
-            if isinstance(sb, ConvexObject):  # a world-frame obstacle
-                X_wb, shape_b = np.eye(4), sb
-            else:  # a second robot piece (self-collision): (shape, X_WB)
-                shape_b, X_wb = sb
-            X_ba = np.linalg.solve(X_wb, X_wa)
-            pen = sat_penetration(shapes_a[m], shape_b, X_ba)
+            if obj_idx is not None:  # a world-frame obstacle
+                X_wb, shape_b = np.eye(4), self.objects[obj_idx[m]]
+            else:  # a second robot piece (self-collision)
+                X_wb, shape_b = poses[t_idx[m], self.piece_body[piece_b[m]]], pieces[piece_b[m]].shape
+            pen = sat_penetration(pieces[p_idx[m]].shape, shape_b, np.linalg.solve(X_wb, X_wa))
             R, t = X_wb[:3, :3], X_wb[:3, 3]
             dist[m] = pen.distance[0]
             pa[m] = R @ pen.point_a[0] + t
@@ -419,7 +418,6 @@ class CollisionModel:
 
     def _self_rows(self, Q, poses, verts, d_hat, reach):
         pairs = self.robot.self_pairs
-        T = Q.shape[0]
         lo, hi = verts.min(axis=2), verts.max(axis=2)
         i, j = pairs[:, 0], pairs[:, 1]
         near = np.all((lo[:, i] <= hi[:, j] + reach) & (hi[:, i] >= lo[:, j] - reach), axis=2)  # (T, K)
@@ -427,11 +425,8 @@ class CollisionModel:
         if t_idx.size == 0:
             return None
         pi, pj = i[k_idx], j[k_idx]
-        shapes_b = [(self.robot.pieces[q].shape, poses[t, self.piece_body[q]]) for t, q in zip(t_idx, pj)]
-        dist, pa, normal, pb = self._polytope_pairs(
-            verts[t_idx, pi], verts[t_idx, pj], [self.robot.pieces[p].shape for p in pi], shapes_b,
-            poses, t_idx, pi,
-        )
+        dist, pa, normal, pb = self._polytope_pairs(verts[t_idx, pi], verts[t_idx, pj], poses, t_idx, pi,
+                                                    piece_b=pj)
         keep = dist <= reach
         t_idx, pi, pj = t_idx[keep], pi[keep], pj[keep]
         if t_idx.size == 0:
@@ -440,7 +435,6 @@ class CollisionModel:
         Ja = self._jacobian_rows(Q, poses, t_idx, self.piece_body[pi], pa)
         Jb = self._jacobian_rows(Q, poses, t_idx, self.piece_body[pj], pb)
         grad = np.einsum("rj,rjn->rn", normal, Ja - Jb)
-        del T
         return Contacts(t_idx, dist, np.full(t_idx.size, d_hat), grad, np.full(t_idx.size, SELF),
                         pi, pj, pa, normal)
 

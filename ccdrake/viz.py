@@ -436,7 +436,7 @@ def make_playback(
     segments.append(
         Segment(
             "path",
-            f"final path ({P.shape[0]} waypoints, {length:.2f} rad)",
+            f"final path ({P.shape[0]} waypoints, joint-space length {length:.2f})",
             frame,
             n_final,
             fixed=tuple(range(n_objects or 0)),
@@ -572,9 +572,10 @@ class _Visibility:
         self.state: dict[str, bool] = {}
 
     def set(self, frame: int, path: str, visible: bool) -> None:
-        if self.state.get(path) is not visible:
-            self.animation.SetProperty(frame, path, "visible", bool(visible))
-            self.state[path] = bool(visible)
+        v = bool(visible)
+        if path not in self.state or self.state[path] != v:
+            self.animation.SetProperty(frame, path, "visible", v)
+            self.state[path] = v
 
     def finish(self, last_frame: int) -> None:
         """Repeat every value at the last frame: each path's clip must last the whole animation,
