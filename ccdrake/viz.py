@@ -39,7 +39,7 @@ from scipy.optimize import linprog
 
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.geometry.convex import ConvexObject
-from ccdrake.geometry.interpolate import ExponentialShaping, Shaping
+from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping, Shaping
 
 log = logging.getLogger(__name__)
 
@@ -256,10 +256,12 @@ class Segment:
     kind : "stage" (one stage of the continuation) or "path" (the final path).
     label : readable description ("stage 4/12: leaf set 2, alpha 0.40").
     stage : index into the stages given to `animate` (None for the final path).
-    alpha : the stage's interpolation variable (NaN for the final path).
+    alpha : the stage's schedule parameter, `StageRecord.alpha` (NaN for the final path).
     fixed : objects drawn as the fixed environment (indices into ``objects``).
     pending : objects not glued yet (drawn as wireframe).
     interpolated : (parent, leaf) pairs whose growing leaf object is drawn.
+    alphas : the alpha of each of those pairs (`StageRecord.alphas`; the planner's "front"
+        schedule gives each leaf its own), else ``alpha`` for all.
     ghosts : (G, n) configurations of the ghost robots, or an empty (0, n) array.
     """
 
@@ -272,6 +274,7 @@ class Segment:
     fixed: tuple[int, ...] = ()
     pending: tuple[int, ...] = ()
     interpolated: tuple[tuple[int, int], ...] = ()
+    alphas: tuple[float, ...] = ()
     ghosts: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
 
 
@@ -375,6 +378,24 @@ def _stage_sets(stages, n_objects: int | None):
     return out
 
 
+def _pair_alphas(stage, pairs, index: int) -> tuple[float, ...]:
+    """The alpha of each interpolated pair of a stage: ``stage.alphas`` when recorded (one per
+    pair, or one for all), else ``stage.alpha``."""
+    alphas = getattr(stage, "alphas", None)
+    if not pairs:
+        return ()
+    if alphas is None or len(alphas) == 0:
+        return (float(stage.alpha),) * len(pairs)
+    if len(alphas) == 1:
+        return (float(alphas[0]),) * len(pairs)
+    if len(alphas) != len(pairs):
+        raise ProblemError(
+            f"stage {index}: {len(alphas)} alphas for {len(pairs)} interpolated pairs; "
+            "expected one per pair"
+        )
+    return tuple(float(a) for a in alphas)
+
+
 def make_playback(
     path,
     *,
@@ -409,11 +430,26 @@ def make_playback(
         for j, ((i, s), (fixed, pending, pairs)) in enumerate(zip(shown, sets)):
             SP = _as_path(s.path, n_dof, f"stage {i} path")
             ghosts = resample(SP, st.ghosts) if st.ghosts else np.zeros((0, n_dof))
+            alphas = _pair_alphas(s, pairs, i)
             where = f"leaf set {s.leaf_set + 1}, " if s.leaf_set is not None else ""
-            label = f"stage {j + 1}/{len(shown)}: {s.kind}, {where}alpha {s.alpha:.2f}"
+            if alphas and not np.allclose(alphas, s.alpha):
+                what = f"tau {s.alpha:.2f}, alpha {min(alphas):.3f}..{max(alphas):.3f}"
+            else:
+                what = f"alpha {s.alpha:.2f}"
+            label = f"stage {j + 1}/{len(shown)}: {s.kind}, {where}{what}"
             segments.append(
                 Segment(
-                    "stage", label, frame, n_stage, i, float(s.alpha), fixed, pending, pairs, ghosts
+                    "stage",
+                    label,
+                    frame,
+                    n_stage,
+                    i,
+                    float(s.alpha),
+                    fixed,
+                    pending,
+                    pairs,
+                    alphas,
+                    ghosts,
                 )
             )
             qs.append(resample(SP, n_stage))
@@ -666,14 +702,14 @@ def animate(
             _draw_convex(mc, f"{ROOT}/pending/{i}", obj, PENDING_RGBA, wireframe=True)
         t0 = time.perf_counter()
         for seg in stage_segs:
-            for parent, leaf in seg.interpolated:
-                key = (parent, leaf, round(seg.alpha, 9))
+            for (parent, leaf), a in zip(seg.interpolated, seg.alphas):
+                key = (parent, leaf, round(a, 9))
                 if key in interp_paths:
                     continue
                 mesh = interpolated_leaf_object(
                     objects[parent],
                     objects[leaf],
-                    min(max(seg.alpha, 0.0), 1.0),
+                    min(max(a, 0.0), 1.0),
                     shaping=shaping,
                     n_rays=st.n_rays,
                     tol=st.ray_tol,
@@ -721,7 +757,9 @@ def animate(
                 state[f"{ROOT}/pieces/{i}"] = on_stage and i in fixed
                 state[f"{ROOT}/pending/{i}"] = on_stage and i in pending
             current = (
-                {(p, q, round(seg.alpha, 9)) for p, q in seg.interpolated} if on_stage else set()
+                {(p, q, round(a, 9)) for (p, q), a in zip(seg.interpolated, seg.alphas)}
+                if on_stage
+                else set()
             )
             for key, p in interp_paths.items():
                 if p is not None:
@@ -793,11 +831,15 @@ def export_html(scene, path, out_html, **options) -> Path:
 
 # ---------------------------------------------------------------------------- results
 def _shaping_from_settings(settings: dict) -> Shaping | None:
-    """The shaping function recorded in a result's settings: ``shaping_eta`` (1/m) at the top
-    level or in a ``collision`` / ``planner`` block; None when absent (the default is used)."""
-    for block in (settings, settings.get("collision"), settings.get("planner")):
-        if isinstance(block, dict) and block.get("shaping_eta") is not None:
-            return ExponentialShaping(eta=float(block["shaping_eta"]))
+    """The shaping function f of a run, from its recorded `PlanSettings.as_dict` (keys
+    ``shaping``, "exponential" or "linear", and ``eta``, 1/m); None when not recorded."""
+    kind = settings.get("shaping")
+    if kind == "linear":
+        return LinearShaping()
+    if kind in (None, "exponential") and settings.get("eta") is not None:
+        return ExponentialShaping(eta=float(settings["eta"]))
+    if kind not in (None, "exponential"):
+        log.warning("unknown shaping %r in the result's settings: using the default", kind)
     return None
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -237,7 +239,11 @@ def test_point_path_backends_agree_and_admm_is_banded():
         assert res.success
         costs[backend] = res.cost
         if backend == "admm":
-            assert res.linear_solver == "banded"
+            # Small KKT systems use the dense inverse; with it disabled the banded Cholesky applies.
+            assert res.linear_solver == "dense"
+            no_dense = mut.SQPSettings(qp_solver=backend, admm=dataclasses.replace(
+                mut.SQPSettings().admm, dense_max_n=0))
+            assert mut.SqpSolver(no_dense).solve_model(model, model.x0()).linear_solver == "banded"
     assert costs["admm"] == pytest.approx(costs["clarabel"], rel=1e-3)
     assert costs["osqp"] == pytest.approx(costs["clarabel"], rel=1e-3)
 

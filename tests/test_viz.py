@@ -214,6 +214,27 @@ def test_playback_layout_and_stage_sets():
         make_playback(P[:, :3], n_dof=7)
 
 
+def test_per_leaf_alphas_of_the_front_schedule():
+    P = np.linspace(START, GOAL, 4)
+    st = dataclasses.replace(_stages(P)[1], alpha=0.5, alphas=[0.93])  # tau 0.5, its leaf at 0.93
+    pb = make_playback(P, n_dof=7, stages=[st], n_objects=2, settings=FAST)
+    seg = pb.segments[0]
+    assert seg.alphas == (0.93,) and "tau 0.50, alpha 0.930" in seg.label
+    two = dataclasses.replace(st, interpolated=[[0, 1], [0, 1]], alphas=[0.2, 0.3, 0.4])
+    with pytest.raises(ProblemError, match="3 alphas for 2 interpolated pairs"):
+        make_playback(P, n_dof=7, stages=[two], n_objects=2, settings=FAST)
+
+
+def test_shaping_is_read_from_the_plan_settings():
+    from ccdrake.geometry import LinearShaping
+    from ccdrake.viz import _shaping_from_settings
+
+    f = _shaping_from_settings({"shaping": "exponential", "eta": 35.0})
+    assert isinstance(f, ExponentialShaping) and f.eta == 35.0
+    assert isinstance(_shaping_from_settings({"shaping": "linear", "eta": 20.0}), LinearShaping)
+    assert _shaping_from_settings({}) is None
+
+
 @pytest.mark.parametrize(
     "kw, match",
     [

@@ -92,6 +92,7 @@ from pydrake.solvers import (
 )
 from scipy.linalg import lapack as _lapack
 
+from ccdrake.solvers.base import PythonSolver
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.solvers.qp import QPProblem, QPResult, QPStatus
 
@@ -1278,7 +1279,7 @@ def _same_pattern(M1: sp.csc_matrix, M2: sp.csc_matrix) -> bool:
             and np.array_equal(M1.indices, M2.indices))
 
 
-class AdmmSolver(SolverInterface):
+class AdmmSolver(PythonSolver):
     """Drake ``SolverInterface`` over `solve_program` (see the module docstring on results).
 
     ``Solve(prog, initial_guess=None, solver_options=None[, result])`` returns (or fills) a
@@ -1287,6 +1288,8 @@ class AdmmSolver(SolverInterface):
     `last_details` holds the `AdmmDetails` of the latest solve. With ``reuse_workspace`` the
     factorization and the iterate are kept across solves of same-shaped programs (SQP).
     """
+
+    SOLVER_ID = _SOLVER_ID
 
     def __init__(self, settings: ADMMSettings | None = None, reuse_workspace: bool = True) -> None:
         SolverInterface.__init__(self)
@@ -1297,22 +1300,6 @@ class AdmmSolver(SolverInterface):
         self._cache: dict = {}
         self.last_details: AdmmDetails | None = None
 
-    @staticmethod
-    def id() -> SolverId:
-        """The SolverId under which options are read ("ADMM")."""
-        return _SOLVER_ID
-
-    def available(self) -> bool:
-        return True
-
-    def enabled(self) -> bool:
-        return True
-
-    def solver_id(self) -> SolverId:
-        return _SOLVER_ID
-
-    def AreProgramAttributesSatisfied(self, prog: MathematicalProgram) -> bool:
-        return explain_unsupported(prog) == ""
 
     def ExplainUnsatisfiedProgramAttributes(self, prog: MathematicalProgram) -> str:
         return explain_unsupported(prog)

@@ -81,6 +81,7 @@ from pydrake.solvers import (
     SolverOptions,
 )
 
+from ccdrake.solvers.base import PythonSolver
 from ccdrake.errors import ProblemError, SettingsError, SolverNotFound
 from ccdrake.solvers.admm import (
     ADMMSettings,
@@ -614,7 +615,7 @@ _STATUS_TO_DRAKE = {
 }
 
 
-class SqpSolver(SolverInterface):
+class SqpSolver(PythonSolver):
     """l1 exact-penalty trust-region SQP (see the module docstring), also a Drake solver.
 
     `solve_model` runs on any `NlpModel`. As a ``SolverInterface``,
@@ -625,6 +626,8 @@ class SqpSolver(SolverInterface):
     Options set for ``SqpSolver.id()`` in ``solver_options`` override settings fields
     (``"admm.<field>"`` for the nested ADMM settings).
     """
+
+    SOLVER_ID = _SOLVER_ID
 
     def __init__(self, settings: SQPSettings | None = None,
                  fast_constraints: dict[str, Any] | None = None) -> None:
@@ -639,22 +642,6 @@ class SqpSolver(SolverInterface):
         self._n_solves = 0
 
     # -- SolverInterface ----------------------------------------------------------------------
-    @staticmethod
-    def id() -> SolverId:
-        """The SolverId under which options are read ("SQP")."""
-        return _SOLVER_ID
-
-    def available(self) -> bool:
-        return True
-
-    def enabled(self) -> bool:
-        return True
-
-    def solver_id(self) -> SolverId:
-        return _SOLVER_ID
-
-    def AreProgramAttributesSatisfied(self, prog: MathematicalProgram) -> bool:
-        return self.ExplainUnsatisfiedProgramAttributes(prog) == ""
 
     def ExplainUnsatisfiedProgramAttributes(self, prog: MathematicalProgram) -> str:
         vtypes = {str(v.get_type()) for v in prog.decision_variables()}
