@@ -24,7 +24,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from ccdrake.errors import ProblemError
 
-_CHUNK = 2048  # points per block: keeps the (block x planes) work arrays in cache
+_CHUNK = 1024  # points per block: keeps the (block x planes) plane values in cache
 
 
 def as_points(x, name: str = "x") -> np.ndarray:
@@ -74,6 +74,14 @@ class ConvexObject:
     _edge_dd: np.ndarray = field(init=False, repr=False)
     _plane_edges: np.ndarray = field(init=False, repr=False)
     _plane_nbrs: np.ndarray = field(init=False, repr=False)
+    _nbrs_t: np.ndarray = field(init=False, repr=False)
+    _nbr_edge_t: np.ndarray = field(init=False, repr=False)
+    _nbr_cos_t: np.ndarray = field(init=False, repr=False)
+    _plane_aug: np.ndarray = field(init=False, repr=False)
+    _vert_dirs_t: tuple = field(init=False, repr=False)
+    _edge_at: np.ndarray = field(init=False, repr=False)
+    _edge_dt: np.ndarray = field(init=False, repr=False)
+    _vertices_t: np.ndarray = field(init=False, repr=False)
     _vertices_c: np.ndarray = field(init=False, repr=False)
     _tol: float = field(init=False, repr=False)
 
@@ -87,7 +95,19 @@ class ConvexObject:
         object.__setattr__(self, "_edge_d", np.ascontiguousarray(d))
         object.__setattr__(self, "_edge_dd", np.einsum("ij,ij->i", d, d))
         object.__setattr__(self, "_plane_edges", _plane_edge_table(self))
-        object.__setattr__(self, "_plane_nbrs", _plane_neighbours(self))
+        nbrs, nbr_edge = _plane_neighbours(self)
+        object.__setattr__(self, "_plane_nbrs", nbrs)
+        object.__setattr__(self, "_nbrs_t", np.ascontiguousarray(nbrs.T))
+        object.__setattr__(self, "_nbr_edge_t", np.ascontiguousarray(nbr_edge.T))
+        cos = np.einsum("pj,pkj->kp", self.normals, self.normals[nbrs])
+        object.__setattr__(self, "_nbr_cos_t", np.ascontiguousarray(cos))
+        aug = np.vstack([self.normals.T, -self._offsets_c[None, :]])
+        object.__setattr__(self, "_plane_aug", np.ascontiguousarray(aug))
+        dirs = _vertex_directions(self)
+        object.__setattr__(self, "_vert_dirs_t", tuple(np.ascontiguousarray(dirs[..., j].T) for j in range(3)))
+        object.__setattr__(self, "_edge_at", np.ascontiguousarray(a.T))
+        object.__setattr__(self, "_edge_dt", np.ascontiguousarray(d.T))
+        object.__setattr__(self, "_vertices_t", np.ascontiguousarray((self.vertices - center).T))
         object.__setattr__(self, "_vertices_c", np.ascontiguousarray(self.vertices - center))
         scale = max(float(np.abs(self.vertices - center).max()), 1e-12)
         object.__setattr__(self, "_tol", 1e-12 * scale)
@@ -210,72 +230,169 @@ class ConvexObject:
         return self.signed_distance_and_gradient(x)[1]
 
     def signed_distance_and_gradient(self, x, *, smooth_inside: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-        """SDF values (N,) and gradients (N, 3) in one pass (blocks of points stay in cache).
+        """SDF values (N,) and gradients (N, 3) in one pass.
 
         ``smooth_inside`` (m, default 0 = exact): inside the polytope, replace the max over face
         planes by its log-sum-exp ``tau log sum exp(h_i / tau)``, which is smooth across the
         medial axis, exceeds the max by at most ``tau log(planes)``, and equals it up to
         exponentially small terms near a face. Used only to steer Frank-Wolfe past the kinks.
         """
-        xc = as_points(x) - self._center
-        n = xc.shape[0]
-        sdf = np.empty(n)
-        grad = np.empty((n, 3))
-        for s in range(0, n, _CHUNK):
-            sdf[s : s + _CHUNK], grad[s : s + _CHUNK] = self._sdf_block(xc[s : s + _CHUNK], smooth_inside)
+        pts = as_points(x)
+        n = pts.shape[0]
+        # Coordinates as rows (3, N) plus a row of ones: per-point work below runs on 1-D rows
+        # and `np.take` gathers, far cheaper in numpy than (N, 3) fancy indexing.
+        x4 = np.empty((4, n))
+        np.subtract(pts.T, self._center[:, None], out=x4[:3])
+        x4[3] = 1.0
+        tau = float(smooth_inside)
+        sdf, imax, hn, smooth = self._plane_pass(x4, tau)
+        grad = np.take(self.normals, imax, axis=0)
+        # The exact plane maximum decides inside / outside (before smoothing replaces it).
+        self._outside_pass(x4[:3], sdf, imax, hn, grad)
+        if smooth:
+            ins = np.concatenate([r for r, _, _ in smooth])
+            sdf[ins] = np.concatenate([v for _, v, _ in smooth])
+            grad[ins] = np.concatenate([g for _, _, g in smooth])
         return sdf, grad
 
-    def _sdf_block(self, xc: np.ndarray, tau: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-        normals, off = self.normals, self._offsets_c
-        h = xc @ normals.T
-        h -= off
-        imax = np.argmax(h, axis=1)
-        rows = np.arange(h.shape[0])
-        sdf = h[rows, imax]
-        grad = normals[imax]
-        out = np.flatnonzero(sdf > 0.0)
-        if tau > 0.0:
-            ins = np.flatnonzero(sdf <= 0.0)
-            if ins.size:
-                e = np.exp((h[ins] - sdf[ins, None]) / tau)
-                tot = e.sum(axis=1)
-                sdf[ins] = sdf[ins] + tau * np.log(tot)
-                grad[ins] = (e @ normals) / tot[:, None]
-        if out.size == 0:
-            return sdf, grad
-        # Pass 1: face Voronoi regions. The projection onto the maximising plane lies in P, which
-        # for a point of that plane means: inside the half-spaces of its neighbouring planes
-        # (the face polygon is the plane cut by its neighbours).
-        proj = xc[out] - sdf[out, None] * grad[out]
-        first = imax[out]
-        nb = self._plane_nbrs[first]  # (M, Kn)
-        viol = (np.einsum("mj,mkj->mk", proj, normals[nb]) - off[nb]).max(axis=1)
-        face = viol <= self._tol
-        rest = out[~face]
-        if rest.size == 0:
-            return sdf, grad
-        # Pass 2: edge and vertex regions. Candidates: edges of the best plane and of the best of
-        # its neighbours; the nearest candidate point y is certified by the normal-cone test
-        # (x - y).(v - y) <= 0 for every vertex v, and uncertified points fall back to all edges.
-        # Both branches are exact.
-        first = first[~face]
-        nb = nb[~face]
-        second = nb[np.arange(rest.size), np.argmax(h[rest[:, None], nb], axis=1)]
+    def _plane_pass(self, x4: np.ndarray, tau: float):
+        """Plane values ``h = normals @ x - offsets`` in blocks of points (the (block, planes)
+        array is the one large temporary and stays in cache).
+
+        Returns the plane maximum (N,), its plane (N,), the values of that plane's neighbour
+        planes (Kn, N), and, when ``tau`` > 0, the inside points' log-sum-exp values and
+        gradients as (rows, (R,), (R, 3)) blocks.
+        """
+        n = x4.shape[1]
+        P = self.normals.shape[0]
+        nbrs = self._nbrs_t  # (Kn, P)
+        aug = self._plane_aug  # (4, P): [x, 1] @ aug = normals @ x - offsets
+        sdf = np.empty(n)
+        imax = np.empty(n, dtype=np.intp)
+        hn = np.empty((nbrs.shape[0], n))
+        chunk = max(1, min(n, _CHUNK))
+        base = np.arange(chunk) * P
+        h = np.empty((chunk, P))
+        smooth = []
+        for s in range(0, n, chunk):
+            e = min(s + chunk, n)
+            b = e - s
+            hb = h[:b]
+            np.matmul(x4[:, s:e].T, aug, out=hb)
+            im = hb.argmax(axis=1)
+            flat = hb.reshape(-1)
+            top = np.take(flat, base[:b] + im)
+            sdf[s:e] = top
+            imax[s:e] = im
+            hn[:, s:e] = np.take(flat, np.take(nbrs, im, axis=1) + base[:b])
+            if tau > 0.0:
+                ins = np.flatnonzero(top <= 0.0)
+                if ins.size:
+                    ex = np.exp((hb[ins] - top[ins, None]) / tau)
+                    tot = ex.sum(axis=1)
+                    smooth.append((s + ins, top[ins] + tau * np.log(tot), (ex @ self.normals) / tot[:, None]))
+        return sdf, imax, hn, smooth
+
+    def _outside_pass(self, xt: np.ndarray, sdf, imax, hn, grad) -> None:
+        """Euclidean distance and gradient of the outside points (plane maximum > 0), in place.
+
+        xt (3, N) centred coordinates; sdf, imax, hn from `_plane_pass`; grad (N, 3).
+        Every candidate feature (the maximising face, the edge to its most violated neighbour
+        plane, that edge's endpoint) is accepted only by an exact test that the point lies in
+        the feature's Voronoi region, i.e. that ``x - y`` lies in the normal cone at y:
+        face: the projection satisfies the neighbouring planes; edge (planes i, j, c = n_i.n_j):
+        the foot of the perpendicular lies on the segment and ``[1 c; c 1] lambda = [h_i, h_j]``
+        has lambda >= 0; vertex: ``(x - y).(w - y) <= 0`` for its neighbours w on the hull
+        triangulation. Points no local test certifies take the general path (`_general_pass`).
+        """
+        kn, n = hn.shape
+        cos = np.take(self._nbr_cos_t, imax, axis=1)  # (Kn, N)
+        # Face: n_k . (x - h_i n_i) - b_k = h_k - c_ik h_i for the neighbour planes k.
+        viol = cos * sdf
+        np.subtract(hn, viol, out=viol)
+        vmax = viol.max(axis=0)
+        sel = np.flatnonzero((vmax > self._tol) & (sdf > 0.0))
+        if sel.size == 0:
+            return
+        viol = np.take(viol, sel, axis=1)
+        vmax = np.take(vmax, sel)
+        if kn <= 8:  # argmax over a short axis 0, as a few 1-D passes
+            k = np.zeros(sel.size, dtype=np.intp)
+            for j in range(kn - 1, 0, -1):
+                k = np.where(viol[j] == vmax, j, k)
+        else:
+            k = viol.argmax(axis=0)
+        first = np.take(imax, sel)
+        fk = k * n + sel  # flat index into (Kn, N)
+        hi = np.take(sdf, sel)
+        hj = np.take(hn, fk)
+        c = np.take(cos, fk)
+        e = np.take(self._nbr_edge_t, k * self._nbr_edge_t.shape[1] + first)
+        has = e >= 0
+        eh = np.where(has, e, 0)
+        xr = np.take(xt, sel, axis=1)  # (3, M)
+        rel = xr - np.take(self._edge_at, eh, axis=1)
+        dv = np.take(self._edge_dt, eh, axis=1)
+        t = (rel[0] * dv[0] + rel[1] * dv[1] + rel[2] * dv[2]) / np.take(self._edge_dd, eh)
+        done = has & (t >= 0.0) & (t <= 1.0) & (hi - c * hj >= 0.0) & (hj - c * hi >= 0.0)
+        diff = rel
+        diff -= t * dv  # x - y for the edge candidates
+        # Vertex: the endpoint beyond which the foot of the perpendicular falls.
+        q = np.flatnonzero(has & ((t < 0.0) | (t > 1.0)))
+        if q.size:
+            v = np.take(self.edges.reshape(-1), np.take(eh, q) * 2 + (np.take(t, q) > 1.0))
+            rv = np.take(xr, q, axis=1) - np.take(self._vertices_t, v, axis=1)
+            dx, dy, dz = (np.take(tab, v, axis=1) for tab in self._vert_dirs_t)  # (Kv, Q)
+            dx *= rv[0]
+            dy *= rv[1]
+            dx += dy
+            dz *= rv[2]
+            dx += dz
+            okv = dx.max(axis=0) <= 0.0
+            qv = q[okv]
+            diff[:, qv] = rv[:, okv]
+            done[qv] = True
+        dist = np.sqrt(diff[0] * diff[0] + diff[1] * diff[1] + diff[2] * diff[2])
+        if not np.all(done):
+            bad = np.flatnonzero(~done)
+            d_b, diff_b = self._general_pass(np.ascontiguousarray(xr[:, bad].T), first[bad],
+                                             np.ascontiguousarray(hn[:, sel[bad]].T))
+            dist[bad] = d_b
+            diff[:, bad] = diff_b.T
+        np.put(sdf, sel, dist)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            diff /= dist
+        zero = dist == 0.0  # (x on the boundary up to rounding: keep the face normal)
+        if np.any(zero):
+            diff[:, zero] = self.normals[first[zero]].T
+        flat = grad.reshape(-1)
+        s3 = sel * 3
+        for j in range(3):
+            np.put(flat, s3 + j, diff[j])
+
+    def _general_pass(self, xr: np.ndarray, first: np.ndarray, hno: np.ndarray):
+        """Distance (M,) and ``x - y`` (M, 3) for points no local test certified.
+
+        Candidates: the edges of the maximising plane and of its neighbour of largest plane
+        value; the nearest candidate point y is certified by the normal-cone test
+        ``(x - y).(v - y) <= 0`` for every vertex v, and uncertified points take all edges.
+        """
+        nb = self._plane_nbrs[first]
+        second = nb[np.arange(first.size), np.argmax(hno, axis=1)]
         cand = np.concatenate([self._plane_edges[first], self._plane_edges[second]], axis=1)
-        xr = xc[rest]
-        d, g, y = self._segment_distance(xr, cand)
-        cert = self._certified(xr, y, d)
+        d, diff = self._segment_distance(xr, cand)
+        cert = self._certified(xr, xr - diff, d)
         if not np.all(cert):
             bad = np.flatnonzero(~cert)
             allc = np.broadcast_to(np.arange(len(self.edges)), (bad.size, len(self.edges)))
-            d[bad], g[bad], _ = self._segment_distance(xr[bad], allc)
-        sdf[rest] = d
-        ok = d > 0
-        grad[rest[ok]] = g[ok]
-        return sdf, grad
+            d[bad], diff[bad] = self._segment_distance(xr[bad], allc)
+        return d, diff
 
     def _segment_distance(self, xc: np.ndarray, cand: np.ndarray):
-        """Nearest point among candidate edges ((M, K) indices) for centred points (M, 3)."""
+        """Nearest point among candidate edges ((M, K) indices) for centred points (M, 3).
+
+        Returns the distance (M,) and ``x - y`` (M, 3) for the nearest point y.
+        """
         a = self._edge_a[cand]  # (M, K, 3)
         dv = self._edge_d[cand]
         dd = self._edge_dd[cand]
@@ -285,11 +402,7 @@ class ConvexObject:
         d2 = np.einsum("mkj,mkj->mk", diff, diff)
         k = np.argmin(d2, axis=1)
         rows = np.arange(xc.shape[0])
-        diff = diff[rows, k]
-        dist = np.sqrt(d2[rows, k])
-        with np.errstate(invalid="ignore", divide="ignore"):
-            g = diff / dist[:, None]
-        return dist, g, xc - diff
+        return np.sqrt(d2[rows, k]), diff[rows, k]
 
     def _certified(self, xc: np.ndarray, y: np.ndarray, d: np.ndarray) -> np.ndarray:
         """True where y is the nearest point of P to x: (x - y).(v - y) <= tol for all vertices."""
@@ -356,23 +469,55 @@ def _plane_edge_table(obj: ConvexObject) -> np.ndarray:
     return table
 
 
-def _plane_neighbours(obj: ConvexObject) -> np.ndarray:
-    """(P, K) planes sharing an edge with each plane, padded by repetition.
+def _plane_neighbours(obj: ConvexObject) -> tuple[np.ndarray, np.ndarray]:
+    """(P, K) planes sharing an edge with each plane, padded by repetition, and (P, K) the index
+    of that shared edge.
 
-    Falls back to all planes when the hull adjacency is unknown (then the face test is global).
+    Falls back to all planes when the hull adjacency is unknown (then the face test is global
+    and the edge index is -1: no local edge test).
     """
     P = len(obj.normals)
     if obj.edge_planes is None or obj.edge_planes.shape[1] != 2:
-        return np.broadcast_to(np.arange(P), (P, P)).copy()
+        return np.broadcast_to(np.arange(P), (P, P)).copy(), np.full((P, P), -1, dtype=np.int64)
     a, b = obj.edge_planes[:, 0], obj.edge_planes[:, 1]
     src = np.concatenate([a, b])
     dst = np.concatenate([b, a])
+    eid = np.tile(np.arange(a.size), 2)
     order = np.lexsort((dst, src))
-    src, dst = src[order], dst[order]
+    src, dst, eid = src[order], dst[order], eid[order]
     counts = np.bincount(src, minlength=P)
     k = max(int(counts.max()), 1)
     start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    slot = np.arange(src.size) - start[src]
     table = np.full((P, k), -1, dtype=np.int64)
+    edge = np.full((P, k), -1, dtype=np.int64)
+    table[src, slot] = dst
+    edge[src, slot] = eid
+    has = counts > 0
+    first = np.where(has, table[:, 0], np.arange(P))
+    first_e = np.where(has, edge[:, 0], -1)
+    pad = table < 0
+    return np.where(pad, first[:, None], table), np.where(pad, first_e[:, None], edge)
+
+
+def _vertex_directions(obj: ConvexObject) -> np.ndarray:
+    """(V, K, 3) directions ``w - v`` to each vertex's neighbours w on the hull triangulation,
+    padded by repetition: they generate the tangent cone at v, so ``(x - v).(w - v) <= 0`` for
+    all of them is exactly "v is the nearest point of the polytope to x".
+    """
+    f = obj.faces
+    V = len(obj.vertices)
+    src = np.concatenate([f[:, 0], f[:, 1], f[:, 2], f[:, 1], f[:, 2], f[:, 0]])
+    dst = np.concatenate([f[:, 1], f[:, 2], f[:, 0], f[:, 0], f[:, 1], f[:, 2]])
+    key = np.unique(src * V + dst)
+    src, dst = key // V, key % V
+    counts = np.bincount(src, minlength=V)
+    k = max(int(counts.max()), 1)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    table = np.full((V, k), -1, dtype=np.int64)
     table[src, np.arange(src.size) - start[src]] = dst
-    first = np.where(counts > 0, table[:, 0], np.arange(P))
-    return np.where(table < 0, first[:, None], table)
+    table = np.where(table < 0, table[:, :1], table)
+    if np.any(counts == 0):  # pragma: no cover - every hull vertex is on a triangle
+        raise ProblemError("hull vertex on no triangle")
+    vc = obj.vertices
+    return np.ascontiguousarray(vc[table] - vc[:, None, :])
