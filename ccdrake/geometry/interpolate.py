@@ -70,7 +70,8 @@ class ExponentialShaping:
         out = np.expm1(zc)
         over = z > self.cap
         if np.any(over):
-            out = np.where(over, out + np.exp(self.cap) * (z - self.cap), out)
+            out = np.array(out, dtype=float)
+            out[over] += np.exp(self.cap) * (z[over] - self.cap)
         return out / self.eta
 
     def derivative(self, s):
