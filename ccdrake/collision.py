@@ -46,6 +46,9 @@ class CollisionSettings:
     fw_max_iter : Frank-Wolfe iterations per query [40].
     fw_smoothing : log-sum-exp temperature of the SDF inside objects during the Frank-Wolfe
         search, m, so it does not stall on the medial-axis kinks; 0 = exact subgradients [5e-4].
+    contact_vertices : extra support-plane rows per fixed pair (see `CollisionModel._rows`) [4].
+    contact_band : how far behind the witness along the normal a vertex may lie to get a row, m
+        [0.005].
     self_collision : check the robot's self-collision pairs [True].
     self_margin : broadphase margin of self-collision pairs beyond d_hat, m (links are always
         close to their neighbours, so a small margin keeps the pair count low) [0.01].
@@ -56,6 +59,8 @@ class CollisionSettings:
     fw_gap_tol: float = 1e-6
     fw_max_iter: int = 40
     fw_smoothing: float = 5e-4
+    contact_vertices: int = 4
+    contact_band: float = 0.005
     self_collision: bool = True
     self_margin: float = 0.01
 
@@ -199,8 +204,8 @@ class CollisionModel:
         With ``segments``, also rows between consecutive waypoints: the swept hull of each piece
         (the convex hull of its placements at q_t and q_{t+1}, as TrajOpt does) against fixed and
         interpolated objects, so the path cannot tunnel through a thin object between waypoints.
-        Where a swept hull overlaps a fixed object (GJK gives no depth for it), the row is taken
-        at the midpoint configuration instead; self-collision uses midpoints too.
+        Where a swept hull overlaps a fixed object, its separating-axis depth is used (the hull is
+        built for those pairs only), so the row stays continuous; self-collision uses midpoints.
         """
         t0 = time.perf_counter()
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
@@ -257,7 +262,7 @@ class CollisionModel:
                                    obj_idx=o_idx)
         keep = res[0] <= reach
         return self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
-                          FIXED, np.full(int(keep.sum()), d_hat))
+                          FIXED, np.full(int(keep.sum()), d_hat), verts=verts)
 
     def _segment_rows(self, Q, poses, verts, d_hat, reach, tm):
         """Rows between waypoints t and t + 1 (see `query`)."""
@@ -287,20 +292,60 @@ class CollisionModel:
                                                  reach, swept=K))
         t2 = time.perf_counter()
         tm["interpolated"] = tm.get("interpolated", 0.0) + t2 - t1
-        if fallback is not None or (self.settings.self_collision and len(self.robot.self_pairs)):
+        if fallback is not None:
+            parts.append(self._swept_penetration_rows(Q, poses, sv, K, fallback, d_hat))
+        if self.settings.self_collision and len(self.robot.self_pairs):
             Qm = 0.5 * (Q[:-1] + Q[1:])
             poses_m, verts_m = self.place(Qm)
-            if fallback is not None:
-                rows = self._fixed_rows(Qm, poses_m, verts_m, None, None, d_hat, reach, only=fallback)
-                if rows is not None:
-                    parts.append(rows.as_segment(self.robot.n_dof))
             mid = self._all_rows(Qm, poses_m, verts_m, d_hat, reach, {}, self_only=True)
             parts += [m.as_segment(self.robot.n_dof) for m in mid if m is not None]
         tm["segments"] = time.perf_counter() - t0
         return parts
 
+    def _swept_penetration_rows(self, Q, poses, sv, K, pairs, d_hat):
+        """Swept hulls that overlap a fixed object: their SAT depth, so the row stays continuous.
+
+        The hull of the two placements is built only for these (rare) pairs. The gradient is
+        split between the two waypoints by how many vertices of the contact feature each pose
+        contributes, each part taken at the mean of that pose's feature vertices.
+        """
+        t_idx, p_idx, o_idx = pairs
+        n = self.robot.n_dof
+        R = t_idx.size
+        dist = np.empty(R)
+        normal = np.empty((R, 3))
+        pa_t = np.empty((R, 3))
+        pa_u = np.empty((R, 3))
+        wt = np.empty(R)
+        point = np.empty((R, 3))
+        for m in range(R):  # overlaps of swept hulls are rare on a path near feasibility
+            pts = sv[t_idx[m], p_idx[m]]
+            hull = ConvexObject.from_points(pts)
+            pen = sat_penetration(hull, self.objects[o_idx[m]], np.eye(4))
+            u = pen.normal[0]
+            proj = pts @ u
+            feat = proj <= proj.min() + 1e-9 + 1e-3 * max(0.0, -pen.distance[0])
+            ft, fu = feat[:K], feat[K:]
+            wt[m] = ft.sum() / feat.sum()
+            pa_t[m] = pts[:K][ft].mean(axis=0) if ft.any() else pts[0]
+            pa_u[m] = pts[K:][fu].mean(axis=0) if fu.any() else pts[K]
+            dist[m], normal[m], point[m] = pen.distance[0], u, pen.point_a[0]
+        bodies = self.piece_body[p_idx]
+        Ja = self._jacobian_rows(Q, poses, t_idx, bodies, pa_t)
+        Jb = self._jacobian_rows(Q, poses, t_idx + 1, bodies, pa_u)
+        ga = wt[:, None] * np.einsum("rj,rjn->rn", normal, Ja)
+        gb = (1.0 - wt)[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
+        del n
+        return Contacts(t_idx, dist, np.full(R, d_hat), ga, np.full(R, FIXED), p_idx, o_idx, point, normal,
+                        t_idx + 1, gb)
+
     def _split_rows(self, Q, poses, t_idx, p_idx, o_idx, dist, normal, idx, w, sv, K, kind, d_hat):
-        """Rows of swept hulls: the witness point's weight on each pose splits the gradient."""
+        """Rows of swept hulls: the witness point's weight on each pose splits the gradient.
+
+        As in `_rows`, up to ``contact_vertices`` hull vertices within ``contact_band`` of the
+        support plane get their own rows; each such vertex belongs to one pose, so its row
+        touches one waypoint.
+        """
         if t_idx.size == 0:
             return None
         R = t_idx.size
@@ -318,10 +363,27 @@ class CollisionModel:
         ga = sa[:, None] * np.einsum("rj,rjn->rn", normal, Ja)
         gb = sb[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
         point = sa[:, None] * pa + sb[:, None] * pb
-        thr = np.full(R, d_hat) if kind != INTERPOLATED else np.full(R, self.shaping.threshold(d_hat))
-        return Contacts(t_idx, dist, thr, ga, np.full(R, kind), p_idx, o_idx, point, normal, t_idx + 1, gb)
+        thr_v = d_hat if kind != INTERPOLATED else self.shaping.threshold(d_hat)
+        out = [Contacts(t_idx, dist, np.full(R, thr_v), ga, np.full(R, kind), p_idx, o_idx, point, normal,
+                        t_idx + 1, gb)]
+        k = self.settings.contact_vertices
+        if k > 0:
+            s = np.einsum("rkj,rj->rk", sv, normal) - np.einsum("rj,rj->r", point, normal)[:, None]
+            kk = min(k + 1, s.shape[1])
+            order = np.argpartition(s, kk - 1, axis=1)[:, :kk]
+            svals = np.take_along_axis(s, order, axis=1)
+            ok = (svals <= self.settings.contact_band) & (svals > 1e-9)
+            rr, cc = np.nonzero(ok)
+            if rr.size:
+                vi = order[rr, cc]
+                tw = t_idx[rr] + (vi >= K)
+                v = sv[rr, vi]
+                J = self._jacobian_rows(Q, poses, tw, bodies[rr], v)
+                g = np.einsum("rj,rjn->rn", normal[rr], J)
+                out.append(Contacts(tw, dist[rr] + svals[rr, cc], np.full(rr.size, thr_v), g,
+                                    np.full(rr.size, kind), p_idx[rr], o_idx[rr], v, normal[rr]))
+        return Contacts.concatenate(out, self.robot.n_dof)
 
-    # ------------------------------------------------------------------ pieces of the query
     def _polytope_pairs(self, va, vb, poses, t_idx, p_idx, *, obj_idx=None, piece_b=None):
         """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones.
 
@@ -356,13 +418,39 @@ class CollisionModel:
             J[rows] = self.robot.point_jacobians(Q[t], bodies[rows], pb)
         return J
 
-    def _rows(self, Q, poses, t_idx, p_idx, o_idx, res, keep, kind, threshold):
+    def _rows(self, Q, poses, t_idx, p_idx, o_idx, res, keep, kind, threshold, verts=None):
+        """Rows of measured pairs, plus support-plane rows for near-parallel contacts.
+
+        With ``verts`` (the placed piece vertices) and ``contact_vertices`` > 0, each pair also
+        gets a row for each of up to that many other piece vertices within ``contact_band`` of
+        the witness along the normal: ``n . (v - p_b) >= d_hat`` with gradient ``n^T J(v)``. At the
+        current path such a row is never tighter than the distance itself, but when a flat face
+        meets a face (a tool in a slot) the QP then sees which corner will become closest, instead
+        of a kinked min that makes the SQP reject its steps.
+        """
         dist, pa, normal = res[0][keep], res[1][keep], res[2][keep]
         if t_idx.size == 0:
             return None
-        J = self._jacobian_rows(Q, poses, t_idx, self.piece_body[p_idx], pa)
-        grad = np.einsum("rj,rjn->rn", normal, J)
-        return Contacts(t_idx, dist, threshold, grad, np.full(t_idx.size, kind), p_idx, o_idx, pa, normal)
+        k = self.settings.contact_vertices
+        extra = None
+        if verts is not None and k > 0:
+            v = verts[t_idx, p_idx]  # (R, K, 3)
+            s = np.einsum("rkj,rj->rk", v, normal) - np.einsum("rj,rj->r", pa, normal)[:, None]
+            kk = min(k + 1, s.shape[1])
+            order = np.argpartition(s, kk - 1, axis=1)[:, :kk]
+            sv = np.take_along_axis(s, order, axis=1)
+            ok = (sv <= self.settings.contact_band) & (sv > 1e-9)  # not the witness itself
+            r, c = np.nonzero(ok)
+            if r.size:
+                vk = v[r, order[r, c]]
+                extra = (r, vk, dist[r] + sv[r, c])
+        pts = pa if extra is None else np.concatenate([pa, extra[1]])
+        rr = np.arange(t_idx.size) if extra is None else np.concatenate([np.arange(t_idx.size), extra[0]])
+        J = self._jacobian_rows(Q, poses, t_idx[rr], self.piece_body[p_idx[rr]], pts)
+        grad = np.einsum("rj,rjn->rn", normal[rr], J)
+        value = dist if extra is None else np.concatenate([dist, extra[2]])
+        return Contacts(t_idx[rr], value, threshold[rr], grad, np.full(rr.size, kind), p_idx[rr], o_idx[rr],
+                        pts, normal[rr])
 
     def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, a, d_hat, reach, swept=0):
         """Eq. (10) rows by Frank-Wolfe over each near piece; with ``swept`` = K the vertex sets are

@@ -373,7 +373,9 @@ def test_yaml_level_errors_name_the_file(text, match, tmp_path):
     assert str(path) in str(exc.value)
 
 
-def test_relative_mesh_without_a_file_is_rejected():
+def test_relative_mesh_without_a_file_is_rejected(tmp_path, monkeypatch):
+    # The source is only a label (no such file here), so nothing to resolve the path against.
+    monkeypatch.chdir(tmp_path)
     d = copy.deepcopy(BASE)
     d["obstacles"][0]["shape"] = {"type": "mesh", "file": "a.obj"}
     with pytest.raises(

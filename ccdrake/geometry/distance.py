@@ -23,15 +23,11 @@ from B to A: moving A along the normal increases the distance.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from itertools import combinations
 from typing import Callable
 
 import numpy as np
 
 from ccdrake.geometry.convex import ConvexObject
-
-_SUBSETS = [c for k in (1, 2, 3, 4) for c in combinations(range(4), k)]
-
 
 @dataclass
 class PairDistance:
@@ -55,14 +51,11 @@ class PairDistance:
     weights: np.ndarray | None = None
 
 
-def _support(v: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """argmax over vertices: v (M, K, 3), d (M, 3) -> index (M,)."""
-    return np.argmax(np.einsum("mkj,mj->mk", v, d), axis=1)
-
-
-# Faces of a simplex that contain slot 0 (the newest support point): by the GJK argument the
-# closest point of the grown simplex lies on one of them, so only these 8 need testing.
-_FACES_WITH_NEW = [(0,), (0, 1), (0, 2), (0, 3), (0, 1, 2), (0, 1, 3), (0, 2, 3), (0, 1, 2, 3)]
+# Sub-faces of a simplex that contain slot 0 (the newest support point): by the GJK argument the
+# closest point of the grown simplex lies on one of them. Solved all at once, in this order:
+# the vertex, the edges (0, i), the triangles (0, i, j) and the tetrahedron.
+_TRI_I = np.array([0, 0, 1])  # triangle (0, 1 + I, 1 + J) in terms of d_i = w_i - w_0
+_TRI_J = np.array([1, 2, 2])
 
 
 def _dot(a, b):
@@ -74,55 +67,56 @@ def _closest_on_simplex(w: np.ndarray, valid: np.ndarray):
     support point (valid (M, 4) marks used slots).
 
     For each face containing slot 0 the projection of the origin onto its affine hull is solved
-    in closed form (Cramer's rule); a face whose barycentric weights are all positive and whose
-    projection is shortest holds the closest point. Returns weights (M, 4) and the point (M, 3).
+    in closed form (Cramer's rule), for all faces of one dimension at once; a face whose
+    barycentric weights are all positive and whose projection is shortest holds the closest
+    point. Returns weights (M, 4) and the point (M, 3).
     """
     m = w.shape[0]
-    best = np.full(m, np.inf)
-    lam_best = np.zeros((m, 4))
     w0 = w[:, 0]
     d = w[:, 1:] - w0[:, None, :]  # (M, 3, 3): rows d1, d2, d3
-    dd = np.einsum("mij,mkj->mik", d, d)  # Gram matrix
-    dw = np.einsum("mij,mj->mi", d, w0)
-    scale = np.maximum(np.einsum("mii->mi", dd), 1e-300)
-    for face in _FACES_WITH_NEW:
-        ok = np.all(valid[:, face], axis=1)
-        if not np.any(ok):
-            continue
-        lam = np.zeros((m, 4))
-        if len(face) == 1:
-            lam[:, 0] = 1.0
-        elif len(face) == 2:
-            i = face[1] - 1
-            mu = -dw[:, i] / scale[:, i]
-            lam[:, 0], lam[:, face[1]] = 1.0 - mu, mu
-        elif len(face) == 3:
-            i, j = face[1] - 1, face[2] - 1
-            a, b, c = dd[:, i, i], dd[:, i, j], dd[:, j, j]
-            det = a * c - b * b
-            ok &= det > 1e-12 * a * c
-            det = np.where(ok, det, 1.0)
-            mu1 = (-dw[:, i] * c + dw[:, j] * b) / det
-            mu2 = (-dw[:, j] * a + dw[:, i] * b) / det
-            lam[:, 0], lam[:, face[1]], lam[:, face[2]] = 1.0 - mu1 - mu2, mu1, mu2
-        else:  # tetrahedron: barycentric coordinates of the origin (its affine hull is R^3)
-            c23 = np.cross(d[:, 1], d[:, 2])
-            det = _dot(d[:, 0], c23)
-            vol = np.sqrt(scale[:, 0] * scale[:, 1] * scale[:, 2])
-            ok &= np.abs(det) > 1e-12 * vol
-            det = np.where(ok, det, 1.0)
-            mu1 = -_dot(w0, c23) / det
-            mu2 = -_dot(w0, np.cross(d[:, 2], d[:, 0])) / det
-            mu3 = -_dot(w0, np.cross(d[:, 0], d[:, 1])) / det
-            lam[:, 0], lam[:, 1], lam[:, 2], lam[:, 3] = 1.0 - mu1 - mu2 - mu3, mu1, mu2, mu3
-        ok &= np.all(lam[:, face] > -1e-12, axis=1)
-        p = np.einsum("mi,mij->mj", lam, w)
-        nrm = _dot(p, p)
-        take = ok & (nrm < best)
-        best[take] = nrm[take]
-        lam_best[take] = np.clip(lam[take], 0.0, None)
+    dd = np.matmul(d, d.transpose(0, 2, 1))  # Gram matrix (M, 3, 3)
+    dw = np.matmul(d, w0[:, :, None])[..., 0]  # (M, 3)
+    diag = np.maximum(dd.reshape(m, 9)[:, ::4], 1e-300)  # (M, 3)
+    lam = np.zeros((m, 8, 4))  # candidate weights: vertex, 3 edges, 3 triangles, tetrahedron
+    ok = np.zeros((m, 8), dtype=bool)
+    lam[:, 0, 0] = 1.0
+    ok[:, 0] = True
+    # Edges (0, i).
+    mu = -dw / diag
+    lam[:, 1:4, 0] = 1.0 - mu
+    e = np.arange(3)
+    lam[:, 1 + e, 1 + e] = mu
+    ok[:, 1:4] = valid[:, 1:] & (mu > -1e-12) & (mu < 1.0 + 1e-12)
+    # Triangles (0, 1 + I, 1 + J).
+    a, b, c = diag[:, _TRI_I], dd[:, _TRI_I, _TRI_J], diag[:, _TRI_J]
+    det = a * c - b * b
+    tri_ok = valid[:, 1 + _TRI_I] & valid[:, 1 + _TRI_J] & (det > 1e-12 * a * c)
+    det = np.where(tri_ok, det, 1.0)
+    di, dj = dw[:, _TRI_I], dw[:, _TRI_J]
+    mu1 = (dj * b - di * c) / det
+    mu2 = (di * b - dj * a) / det
+    lam[:, 4:7, 0] = 1.0 - mu1 - mu2
+    lam[:, 4 + e, 1 + _TRI_I] = mu1
+    lam[:, 4 + e, 1 + _TRI_J] = mu2
+    ok[:, 4:7] = tri_ok & (mu1 > -1e-12) & (mu2 > -1e-12) & (1.0 - mu1 - mu2 > -1e-12)
+    # Tetrahedron: barycentric coordinates of the origin (its affine hull is R^3).
+    p_, q_ = d[:, [1, 2, 0]], d[:, [2, 0, 1]]
+    cr = p_[..., [1, 2, 0]] * q_[..., [2, 0, 1]] - p_[..., [2, 0, 1]] * q_[..., [1, 2, 0]]  # d2 x d3, d3 x d1, d1 x d2
+    det = _dot(d[:, 0], cr[:, 0])
+    vol = np.sqrt(diag[:, 0] * diag[:, 1] * diag[:, 2])
+    tet_ok = valid[:, 3] & (np.abs(det) > 1e-12 * vol)
+    det = np.where(tet_ok, det, 1.0)
+    mus = -np.matmul(cr, w0[:, :, None])[..., 0] / det[:, None]  # (M, 3)
+    lam[:, 7, 0] = 1.0 - mus.sum(axis=1)
+    lam[:, 7, 1:] = mus
+    ok[:, 7] = tet_ok & np.all(mus > -1e-12, axis=1) & (lam[:, 7, 0] > -1e-12)
+    p = np.matmul(lam, w)  # (M, 8, 3)
+    nrm = np.where(ok, _dot(p, p), np.inf)
+    best = np.argmin(nrm, axis=1)
+    rows = np.arange(m)
+    lam_best = np.clip(lam[rows, best], 0.0, None)
     lam_best /= lam_best.sum(axis=1, keepdims=True)
-    return lam_best, np.einsum("mi,mij->mj", lam_best, w)
+    return lam_best, np.matmul(lam_best[:, None, :], w)[:, 0]
 
 
 def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_iter: int = 64):
@@ -131,72 +125,98 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
     va : (M, Ka, 3), vb : (M, Kb, 3) world-frame vertices. Returns (PairDistance, intersecting)
     where ``intersecting`` (M,) marks pairs whose hulls overlap or touch within 1e-12 m; their
     distance is 0 here (use `sat_penetration` for the depth).
+
+    The iteration runs on compacted arrays of the still-running pairs; the (pairs, vertices)
+    arrays are compacted only when fewer than half of their rows are still running (computing
+    a few finished rows' supports is cheaper than gathering the vertex arrays every time).
     """
+    va = np.asarray(va, dtype=float)
+    vb = np.asarray(vb, dtype=float)
     m = va.shape[0]
-    rows = np.arange(m)
-    ia = np.zeros((m, 4), dtype=np.int64)
-    ib = np.zeros((m, 4), dtype=np.int64)
-    valid = np.zeros((m, 4), dtype=bool)
-    w = np.zeros((m, 4, 3))
-    lam = np.zeros((m, 4))
-    # Start from the pair of first vertices, kept in slot 1 (slot 0 takes each new point).
-    w[:, 1] = va[:, 0] - vb[:, 0]
-    valid[:, 1] = True
-    lam[:, 1] = 1.0
-    v = w[:, 1].copy()
-    active = np.ones(m, dtype=bool)
+    # Final state per pair: simplex vertex indices and weights.
+    ia_out = np.zeros((m, 4), dtype=np.int64)
+    ib_out = np.zeros((m, 4), dtype=np.int64)
+    lam_out = np.zeros((m, 4))
+    lam_out[:, 1] = 1.0
     inter = np.zeros(m, dtype=bool)
     iters = np.zeros(m, dtype=np.int64)
+    # Working state of the running pairs (row r is pair ids[r]); slot 0 takes each new point.
+    ids = np.arange(m)
+    ia = np.zeros((m, 4), dtype=np.int64)
+    ib = np.zeros((m, 4), dtype=np.int64)
+    lam = lam_out.copy()
+    w = np.zeros((m, 4, 3))
+    w[:, 1] = va[:, 0] - vb[:, 0]
+    v = w[:, 1].copy()
+    # Vertex arrays: rows pos[r] of (va_w, vb_w) hold pair ids[r].
+    va_w, vb_w = va, vb
+    pos = np.arange(m)
     for _ in range(max_iter):
-        act = np.flatnonzero(active)
-        if act.size == 0:
+        if ids.size == 0:
             break
-        iters[act] += 1
-        va_, vb_, v_ = va[act], vb[act], v[act]
-        vv = _dot(v_, v_)
+        iters[ids] += 1
+        n_w = va_w.shape[0]
+        if ids.size < n_w:  # a few finished rows still in the vertex arrays
+            dir_w = np.zeros((n_w, 3, 1))
+            dir_w[pos, :, 0] = v
+        else:
+            dir_w = v[:, :, None]
+        sa = np.argmin(np.matmul(va_w, dir_w)[..., 0], axis=1)  # support of A along -v
+        sb = np.argmax(np.matmul(vb_w, dir_w)[..., 0], axis=1)  # support of B along v
+        if ids.size < n_w:
+            sa, sb = np.take(sa, pos), np.take(sb, pos)
+        wn = va_w[pos, sa] - vb_w[pos, sb]
+        vv = _dot(v, v)
+        gap = vv - _dot(v, wn)
+        # Stop: touching, converged (lower bound meets upper bound), or the new point adds nothing.
         touching = vv <= 1e-24
-        sa = np.argmax(np.einsum("mkj,mj->mk", va_, -v_), axis=1)
-        sb = np.argmax(np.einsum("mkj,mj->mk", vb_, v_), axis=1)
-        r = np.arange(act.size)
-        wn = va_[r, sa] - vb_[r, sb]
-        gap = vv - _dot(v_, wn)
-        # Stop: converged (lower bound meets upper bound), or the new point adds nothing.
-        dup = np.any(valid[act] & (ia[act] == sa[:, None]) & (ib[act] == sb[:, None]), axis=1)
+        dup = np.any((lam > 0.0) & (ia == sa[:, None]) & (ib == sb[:, None]), axis=1)
         done = touching | (gap <= rel_tol * vv) | dup
-        inter[act[touching]] = True
-        active[act[done]] = False
-        go = act[~done]
-        if go.size == 0:
-            break
-        keep = ~done
-        w[go, 0], ia[go, 0], ib[go, 0] = wn[keep], sa[keep], sb[keep]
-        valid[go, 0] = True
-        lam_g, v_g = _closest_on_simplex(w[go], valid[go])
-        v[go] = v_g
+        inter[ids[touching]] = True
+        go = np.flatnonzero(~done)
+        if go.size < ids.size:
+            fin = np.flatnonzero(done)
+            ia_out[ids[fin]], ib_out[ids[fin]], lam_out[ids[fin]] = ia[fin], ib[fin], lam[fin]
+            ids, ia, ib, lam, w, pos = ids[go], ia[go], ib[go], lam[go], w[go], pos[go]
+            sa, sb, wn = sa[go], sb[go], wn[go]
+            if ids.size == 0:
+                break
+        w[:, 0], ia[:, 0], ib[:, 0] = wn, sa, sb
+        valid = lam > 0.0
+        valid[:, 0] = True
+        lam_g, v = _closest_on_simplex(w, valid)
         used = lam_g > 0.0
-        full = used.sum(axis=1) == 4  # origin inside a tetrahedron: overlap
-        inter[go[full]] = True
-        active[go[full]] = False
         # Compact the support set into slots 1..3 (stable order), freeing slot 0.
         order = np.argsort(~used, axis=1, kind="stable")[:, :3]
-        rr = np.arange(go.size)[:, None]
-        w[go, 1:] = w[go][rr, order]
-        ia[go, 1:] = ia[go][rr, order]
-        ib[go, 1:] = ib[go][rr, order]
-        lam[go, 1:] = lam_g[rr, order]
-        lam[go, 0] = 0.0
-        valid[go, 1:] = used[rr, order]
-        valid[go, 0] = False
-        # (Overlapping pairs lose one simplex point here; their witnesses come from SAT.)
-    pa = np.einsum("mi,mij->mj", lam, va[rows[:, None], ia])
-    pb = np.einsum("mi,mij->mj", lam, vb[rows[:, None], ib])
+        rr = np.arange(ids.size)[:, None]
+        w[:, 1:] = w[rr, order]
+        ia[:, 1:] = ia[rr, order]
+        ib[:, 1:] = ib[rr, order]
+        lam[:, 1:] = lam_g[rr, order]
+        lam[:, 0] = 0.0
+        full = used.sum(axis=1) == 4  # origin inside a tetrahedron: overlap
+        if np.any(full):
+            # (Overlapping pairs lose one simplex point here; their witnesses come from SAT.)
+            fin = np.flatnonzero(full)
+            inter[ids[fin]] = True
+            ia_out[ids[fin]], ib_out[ids[fin]], lam_out[ids[fin]] = ia[fin], ib[fin], lam[fin]
+            keep = np.flatnonzero(~full)
+            ids, ia, ib, lam, w, pos, v = ids[keep], ia[keep], ib[keep], lam[keep], w[keep], pos[keep], v[keep]
+        if 2 * ids.size < va_w.shape[0]:
+            va_w, vb_w = va_w[pos], vb_w[pos]
+            pos = np.arange(ids.size)
+    if ids.size:  # iteration limit: keep the current simplex
+        ia_out[ids], ib_out[ids], lam_out[ids] = ia, ib, lam
+    rows = np.arange(m)[:, None]
+    pa = np.matmul(lam_out[:, None, :], va[rows, ia_out])[:, 0]
+    pb = np.matmul(lam_out[:, None, :], vb[rows, ib_out])[:, 0]
     diff = pa - pb
     dist = np.sqrt(_dot(diff, diff))
     dist[inter] = 0.0
     with np.errstate(invalid="ignore", divide="ignore"):
         normal = diff / dist[:, None]
     normal[inter | (dist == 0)] = 0.0
-    return PairDistance(dist, pa, pb, normal, iters, ia, lam), inter
+    return PairDistance(dist, pa, pb, normal, iters, ia_out, lam_out), inter
 
 
 def _unit_rows(d: np.ndarray) -> np.ndarray:
