@@ -63,7 +63,8 @@ class PlanSettings:
     stage_cost_rtol : relative merit change that ends the SQP of an intermediate subproblem
         (V_init and interpolation stages only need a feasible, roughly refined path) [1e-2].
     stage_max_iter : QP solves allowed to an intermediate subproblem [15].
-    final_cost_rtol : the same for the final solve with every object fixed [1e-5].
+    final_cost_rtol : the same for the final solve with every object fixed [1e-4].
+    final_max_iter : QP solves allowed to the final solve [20].
     feasibility_tol : violation (m) under which a path counts as feasible for skipping [1e-5].
     max_refinements : times the path is densified (T -> 2T - 1) and re-solved when the validator
         rejects it [1].
@@ -90,13 +91,14 @@ class PlanSettings:
     skip_feasible: bool = True
     stage_cost_rtol: float = 1e-2
     stage_max_iter: int = 15
-    final_cost_rtol: float = 1e-5
+    final_cost_rtol: float = 1e-4
+    final_max_iter: int = 20
     feasibility_tol: float = 1e-5
     max_refinements: int = 1
     time_limit: float = 120.0
     decomposition: DecompositionSettings = field(default_factory=DecompositionSettings)
     collision: CollisionSettings = field(default_factory=CollisionSettings)
-    sqp: SQPSettings = field(default_factory=lambda: SQPSettings(max_iter=30, constraint_tol=1e-5))
+    sqp: SQPSettings = field(default_factory=lambda: SQPSettings(max_iter=30, constraint_tol=1e-5, qp_margin=2e-5))
     seed: int = 0
     verbose: bool = False
 
@@ -353,7 +355,8 @@ class _Planner:
                 ok, it, status, cost = True, 0, "skipped", float("nan")
         if not skipped:
             if kind in ("final", "refine"):
-                sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.final_cost_rtol)
+                sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.final_cost_rtol,
+                                         max_iter=min(self.s.sqp.max_iter, self.s.final_max_iter))
             else:
                 sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.stage_cost_rtol,
                                          max_iter=min(self.s.sqp.max_iter, self.s.stage_max_iter))

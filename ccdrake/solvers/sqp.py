@@ -225,6 +225,13 @@ class SQPSettings:
     TrajOpt's hinge on every row). Default "violated"."""
     verbose: bool = False
     """Log one line per trial at INFO level (otherwise DEBUG). Default False."""
+    qp_margin: float = 0.0
+    """Hard linearised inequality rows are tightened by up to this much (constraint units), so
+    that an inexact QP solution (ADMM stops at its tolerance) does not land a hair outside the
+    constraint and have its step rejected by the merit test for a violation the model never
+    predicted. Rows closer than the margin to their bound at x are tightened only to x's own
+    value, so dx = 0 stays feasible. It biases the solution inwards by up to the margin, so
+    the default keeps the SQP exact; the planner sets 2e-5 m. >= 0. Default 0."""
     dump_qps_to: str | os.PathLike | None = None
     """Folder where every QP is written as ``sqp_qp_<solve>_<trial>.npz`` with
     `QPProblem.save` (None disables). Default None."""
@@ -252,6 +259,7 @@ class SQPSettings:
             pos(name)
         nonneg("step_tol")
         nonneg("cost_rtol")
+        nonneg("qp_margin")
         need(self.min_trust_radius <= self.trust_radius, "min_trust_radius",
              f"<= trust_radius = {self.trust_radius}")
         need(self.max_trust_radius >= self.trust_radius, "max_trust_radius",
@@ -455,7 +463,7 @@ class _Linearization:
     trials at the same iterate.
     """
 
-    def __init__(self, pt: _Point, slack_order: str, elastic: str) -> None:
+    def __init__(self, pt: _Point, slack_order: str, elastic: str, margin: float = 0.0) -> None:
         n = pt.x.size
         J = pt.J
         R = J.shape[0]
@@ -493,6 +501,11 @@ class _Linearization:
         self.u = np.empty(m)
         self.l[:R] = pt.lo - pt.c
         self.u[:R] = pt.hi - pt.c
+        if margin > 0:  # tighten hard one-sided rows, keeping dx = 0 feasible (see qp_margin)
+            one_lo = np.isfinite(pt.lo) & ~np.isfinite(pt.hi)
+            one_hi = np.isfinite(pt.hi) & ~np.isfinite(pt.lo)
+            self.l[:R] += np.where(one_lo, np.clip(pt.c - pt.lo, 0.0, margin), 0.0)
+            self.u[:R] -= np.where(one_hi, np.clip(pt.hi - pt.c, 0.0, margin), 0.0)
         self.l[R + n:] = 0.0
         self.u[R + n:] = np.inf
         self.q = np.zeros(N)
@@ -739,7 +752,7 @@ class SqpSolver(PythonSolver):
                 break
             tb = time.perf_counter()
             if lin is None:
-                lin = _Linearization(pt, s.slack_order, s.elastic)
+                lin = _Linearization(pt, s.slack_order, s.elastic, s.qp_margin)
                 same = False
             box_lo = np.maximum(lower - x, -r)
             box_hi = np.minimum(upper - x, r)
