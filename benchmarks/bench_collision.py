@@ -57,7 +57,7 @@ def timed(fn, reps=9):
 
 
 def main() -> None:
-    robot, path, obstacles, boxes = scene_and_path()
+    robot, path, _, boxes = scene_and_path()
     cm = CollisionModel(robot, boxes)
     c = cm.query(path, 0.005)
     t_fixed = timed(lambda: cm.query(path, 0.005))

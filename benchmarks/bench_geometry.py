@@ -2,7 +2,10 @@
 
 * exact SDF + gradient of 100,000 points against a 100-face polytope (target < 50 ms)
 * interpolated SDF (eq. 2, exponential shaping) of the same points (target < 100 ms)
-Median of 7 runs after one warm-up, in one process.
+* batched GJK, 600 separated pairs of a 152-vertex hull against a box (the collision query's
+  typical batch; no fixed target, see `bench_collision.py` for the query as a whole)
+Median of 7 runs after one warm-up, in one process. Compare before/after in one machine state:
+the machine is shared, absolute figures drift.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import time
 import numpy as np
 
 from ccdrake.geometry import ConvexObject, ExponentialShaping, interpolated_sdf
+from ccdrake.geometry.distance import gjk_distance
 from ccdrake.result import machine_info
 
 
@@ -37,11 +41,19 @@ def main() -> None:
     t_sdf = timed(lambda: poly.signed_distance_and_gradient(x))
     f = ExponentialShaping(20.0)
     t_int = timed(lambda: interpolated_sdf(poly, other, 0.4, x, f))
+    hull = rng.normal(size=(152, 3)) * [0.05, 0.05, 0.12]
+    box = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * 0.05
+    va = np.broadcast_to(hull, (600, 152, 3)).copy()
+    vb = box[None] + (rng.normal(size=(600, 1, 3)) * 0.3 + [0.4, 0, 0])
+    res, inter = gjk_distance(va, vb)
+    t_gjk = timed(lambda: gjk_distance(va, vb))
     m = machine_info()
     print(f"machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}")
     print(f"polytope: {len(poly.faces)} triangles, {len(poly.normals)} planes; {inside:.0%} of points inside")
     print(f"SDF + gradient, 100k points: {t_sdf * 1e3:.1f} ms (target < 50 ms)")
     print(f"interpolated SDF + gradient, 100k points: {t_int * 1e3:.1f} ms (target < 100 ms)")
+    print(f"GJK, 600 pairs (152 vs 8 vertices, {int(inter.sum())} overlapping): {t_gjk * 1e3:.1f} ms, "
+          f"{res.iterations.mean():.1f} iterations on average")
 
 
 if __name__ == "__main__":

@@ -170,6 +170,7 @@ class CollisionModel:
             self.object_vertices = np.zeros((0, 1, 3))
             self.object_bounds = np.zeros((0, 2, 3))
         self.fixed = np.arange(len(self.objects))
+        self._axes_cache = None
         self.interpolated: list[tuple[int, int]] = []
         self.alphas = np.zeros(0)
         self.alpha = 1.0
@@ -408,8 +409,20 @@ class CollisionModel:
         return dist, pa, normal, pb
 
     def _jacobian_rows(self, Q, poses, t_idx, bodies, points_w):
-        """Translational Jacobians (R, 3, n) of world points fixed on bodies at waypoints t_idx."""
+        """Translational Jacobians (R, 3, n) of world points fixed on bodies at waypoints t_idx.
+
+        Analytic and vectorized (`RobotModel.point_jacobians_batch`) from the joint axes of Q,
+        computed once per configuration batch; Drake's per-waypoint Jacobians otherwise.
+        """
         R = t_idx.shape[0]
+        if R == 0:
+            return np.zeros((0, 3, self.robot.n_dof))
+        cache = self._axes_cache
+        if cache is None or cache[0].shape != Q.shape or not np.array_equal(cache[0], Q):
+            cache = (Q.copy(), self.robot.joint_axes(Q) if hasattr(self.robot, "joint_axes") else None)
+            self._axes_cache = cache
+        if cache[1] is not None:
+            return self.robot.point_jacobians_batch(cache[1], t_idx, bodies, points_w)
         J = np.zeros((R, 3, self.robot.n_dof))
         for t in np.unique(t_idx):
             rows = np.flatnonzero(t_idx == t)

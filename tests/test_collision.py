@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ccdrake.collision import FIXED, INTERPOLATED, SELF, CollisionModel, front_alpha
+from ccdrake.collision import FIXED, INTERPOLATED, SELF, CollisionModel, CollisionSettings, front_alpha
 from ccdrake.geometry import ExponentialShaping
 from ccdrake.geometry.decompose import box_polytope
 from ccdrake.robots import build_robot
@@ -42,7 +42,7 @@ def _value(cm, q, kind, piece, other, d_hat=0.01):
 
 def test_gradients_match_finite_differences(setup):
     scene, robot, objects = setup
-    cm = CollisionModel(robot, objects)
+    cm = CollisionModel(robot, objects, CollisionSettings(contact_vertices=0))  # one row per pair
     rng = np.random.default_rng(1)
     Q = np.clip(Q_READY + rng.normal(size=(16, 7)) * 0.5, robot.lower, robot.upper)
     c = cm.query(Q, 0.01)
@@ -138,3 +138,28 @@ def test_front_alpha_schedule():
     fronts = [y[interpolated_sdf(parent, leaf, ai, pts, f)[0] <= 0].max() for ai in a[1:-1]]
     steps = np.diff(fronts)
     assert steps.min() > 0.3 * steps.max()
+
+
+def test_support_plane_rows_bound_the_pair_distance(setup):
+    scene, robot, objects = setup
+    rng = np.random.default_rng(5)
+    Q = np.clip(Q_READY + rng.normal(size=(16, 7)) * 0.5, robot.lower, robot.upper)
+    plain = CollisionModel(robot, objects, CollisionSettings(contact_vertices=0)).query(Q, 0.01)
+    extra = CollisionModel(robot, objects, CollisionSettings(contact_vertices=4, contact_band=0.01)).query(Q, 0.01)
+    assert len(extra) > len(plain)
+    best = {}
+    for t, p, o, v in zip(plain.waypoint, plain.piece, plain.other, plain.value):
+        best[(t, p, o)] = v
+    for t, p, o, v, k in zip(extra.waypoint, extra.piece, extra.other, extra.value, extra.kind):
+        if k == FIXED:
+            assert v >= best[(t, p, o)] - 1e-12  # never tighter than the distance at this path
+            assert v <= best[(t, p, o)] + 0.01 + 1e-12  # within the band
+    # Analytic Jacobians agree with Drake's per-waypoint ones.
+    poses = robot.body_poses(Q)
+    ja = robot.joint_axes(Q)
+    t = extra.waypoint
+    b = np.array([robot.pieces[p].body_index for p in extra.piece])
+    J = robot.point_jacobians_batch(ja, t, b, extra.point)
+    i = 3
+    pB = poses[t[i], b[i], :3, :3].T @ (extra.point[i] - poses[t[i], b[i], :3, 3])
+    np.testing.assert_allclose(J[i], robot.point_jacobians(Q[t[i]], [b[i]], pB[None])[0], atol=1e-12)

@@ -5,14 +5,22 @@ Sign convention (as Drake and OMPL): positive outside, zero on the surface, nega
 Inside, the SDF is ``max_i (n_i . x - b_i)`` over the face planes (exact for a convex body: the
 nearest boundary point of an interior point lies on the nearest face plane). Outside it is the
 Euclidean distance to the polytope, which near edges and corners is larger than the plane bound.
-The outside branch works in two vectorized passes:
+The outside branch certifies the nearest feature exactly, with local tests first:
 
-1. A point whose projection onto its maximising face plane lies in the polytope is in that face's
-   Voronoi region and its distance is that plane distance (the plane distance is a lower bound on
-   the Euclidean one, and here it is attained).
-2. Every other outside point has its nearest point on an edge or a vertex, so its distance is the
-   minimum distance to the edge segments. The minimising edge is chosen from a fast expanded form
-   and the distance is then recomputed in a cancellation-free form for that edge only.
+1. Face: a point whose projection onto its maximising face plane lies in the polytope is in that
+   face's Voronoi region and its distance is that plane distance (the plane distance is a lower
+   bound on the Euclidean one, and here it is attained). The projection is tested against the
+   neighbouring planes only, from plane values already computed: ``h_k - (n_k . n_i) h_i``.
+2. Edge: the edge between the maximising plane i and its most violated neighbour j, accepted when
+   the foot of the perpendicular lies on the segment and ``x - y = l_i n_i + l_j n_j`` with
+   ``l >= 0`` (``[1 c; c 1] l = [h_i, h_j]``, c = n_i . n_j): x - y is in the edge's normal cone.
+3. Vertex: that edge's endpoint, accepted when ``(x - v).(w - v) <= 0`` for its neighbours w on
+   the hull triangulation (they generate the tangent cone at v).
+4. Any point no local test certifies (near a region boundary, or with the nearest feature away
+   from the maximising plane) takes the general path: the nearest of the edges of the best plane
+   and its best neighbour, certified against every vertex, else the nearest of all edges.
+
+Every branch is exact; the local tests only decide which features are measured.
 """
 
 from __future__ import annotations

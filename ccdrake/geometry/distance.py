@@ -22,12 +22,13 @@ from B to A: moving A along the normal increases the distance.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
 from ccdrake.geometry.convex import ConvexObject
+
 
 @dataclass
 class PairDistance:

@@ -221,6 +221,77 @@ class RobotModel:
                 out[t, b] = plant.EvalBodyPoseInWorld(ctx, body).GetAsMatrix4()
         return out
 
+    def _joint_model(self):
+        """Per position coordinate: (joint, kind, axis in its frame, use parent frame) and the
+        (B, n) mask of which coordinates move which body in `bodies`, built once."""
+        if getattr(self, "_jm", None) is not None:
+            return self._jm
+        from pydrake.multibody.tree import JointIndex
+
+        plant = self.plant
+        coords = [None] * self.n_dof
+        for i in range(plant.num_joints()):
+            j = plant.get_joint(JointIndex(i))
+            if j.num_positions() == 0:
+                continue
+            k0, kind = j.position_start(), j.type_name()
+            if kind == "revolute":
+                coords[k0] = (j, "rot", np.asarray(j.revolute_axis(), float), False)
+            elif kind == "prismatic":
+                coords[k0] = (j, "lin", np.asarray(j.translation_axis(), float), True)
+            elif kind == "planar":  # (x, y) along the parent frame's axes, theta about its z
+                coords[k0] = (j, "lin", np.array([1.0, 0, 0]), True)
+                coords[k0 + 1] = (j, "lin", np.array([0, 1.0, 0]), True)
+                coords[k0 + 2] = (j, "rot", np.array([0, 0, 1.0]), True)
+            else:
+                self._jm = False  # unsupported joint type: use Drake's Jacobians
+                return self._jm
+        mask = np.zeros((len(self.bodies), self.n_dof), dtype=bool)
+        for k, (j, _, _, _) in enumerate(coords):
+            moved = {int(b) for b in plant.GetBodiesKinematicallyAffectedBy([j.index()])}
+            for b, body in enumerate(self._body_objs):
+                mask[b, k] = int(body.index()) in moved
+        self._jm = (coords, mask)
+        return self._jm
+
+    def joint_axes(self, Q) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """World axes (T, n, 3), points on them (T, n, 3) and kinds (n,) (True = revolute) of
+        every position coordinate at each configuration; None if a joint type is unsupported."""
+        jm = self._joint_model()
+        if jm is False:
+            return None
+        coords, _ = jm
+        Q = self._Q(Q)
+        T = Q.shape[0]
+        axes = np.empty((T, self.n_dof, 3))
+        origins = np.empty((T, self.n_dof, 3))
+        plant, ctx = self.plant, self.plant_context
+        frames = [(j.frame_on_parent() if par else j.frame_on_child(), j.frame_on_child())
+                  for j, _, _, par in coords]
+        for t in range(T):
+            plant.SetPositions(ctx, Q[t])
+            for k, ((fa, fo), (_, _, ax, _)) in enumerate(zip(frames, coords)):
+                Xa = fa.CalcPoseInWorld(ctx)
+                axes[t, k] = Xa.rotation().matrix() @ ax
+                origins[t, k] = fo.CalcPoseInWorld(ctx).translation()
+        revolute = np.array([c[1] == "rot" for c in coords])
+        return axes, origins, revolute
+
+    def point_jacobians_batch(self, joint_axes, t_idx, body_idx, points_W) -> np.ndarray:
+        """Translational Jacobians (R, 3, n) of world points fixed on bodies, vectorized.
+
+        ``joint_axes`` from `joint_axes(Q)`; row r is the point ``points_W[r]`` on body
+        ``body_idx[r]`` at configuration ``t_idx[r]``. Column k is ``a_k x (p - o_k)`` for a
+        revolute coordinate and ``a_k`` for a prismatic one, where coordinate k moves the body.
+        """
+        axes, origins, revolute = joint_axes
+        _, mask = self._joint_model()
+        a = axes[t_idx]  # (R, n, 3)
+        lever = points_W[:, None, :] - origins[t_idx]
+        cols = np.where(revolute[None, :, None], np.cross(a, lever), a)
+        cols *= mask[body_idx][:, :, None]
+        return np.swapaxes(cols, 1, 2)
+
     def point_jacobians(self, q, body_idx, points_B) -> np.ndarray:
         """Translational Jacobians (world frame, w.r.t. qdot) of points fixed on bodies.
 
