@@ -130,6 +130,13 @@ class Contacts:
                         0.5 * self.grad)
 
 
+def _box(verts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned bounds of vertex sets (..., K, 3): lo, hi (..., 3). Reduces a transposed copy
+    (reducing along a middle axis is about ten times slower in numpy)."""
+    vt = np.ascontiguousarray(np.moveaxis(verts, -1, -2))
+    return vt.min(axis=-1), vt.max(axis=-1)
+
+
 def _pad(vertex_sets: list[np.ndarray]) -> np.ndarray:
     """Stack ragged (K_i, 3) vertex arrays into (N, K, 3), padding by repeating vertex 0."""
     k = max(v.shape[0] for v in vertex_sets)
@@ -213,19 +220,20 @@ class CollisionModel:
         margin = self.settings.margin if margin is None else float(margin)
         reach = d_hat + margin
         poses, verts = self.place(Q)
+        box = _box(verts)
         tm = {"fk": time.perf_counter() - t0}
-        parts = self._all_rows(Q, poses, verts, d_hat, reach, tm)
+        parts = self._all_rows(Q, poses, verts, d_hat, reach, tm, box=box)
         if segments and Q.shape[0] > 1:
-            parts += self._segment_rows(Q, poses, verts, d_hat, reach, tm)
+            parts += self._segment_rows(Q, poses, verts, d_hat, reach, tm, box=box)
         out = Contacts.concatenate([p for p in parts if p is not None], self.robot.n_dof)
         tm["total"] = time.perf_counter() - t0
         out.timings = tm
         return out
 
-    def _all_rows(self, Q, poses, verts, d_hat, reach, tm, self_only=False):
+    def _all_rows(self, Q, poses, verts, d_hat, reach, tm, self_only=False, box=None):
         """Waypoint rows: fixed objects (eq. 9), interpolated pairs (eq. 10), self-collision."""
         parts = []
-        lo, hi = verts.min(axis=2), verts.max(axis=2)  # (T, P, 3)
+        lo, hi = _box(verts) if box is None else box  # (T, P, 3)
         t = time.perf_counter()
         if not self_only:
             parts.append(self._fixed_rows(Q, poses, verts, lo, hi, d_hat, reach))
@@ -236,7 +244,7 @@ class CollisionModel:
             t = time.perf_counter()
             tm["interpolated"] = tm.get("interpolated", 0.0) + t - t1
         if self.settings.self_collision and len(self.robot.self_pairs):
-            parts.append(self._self_rows(Q, poses, verts, d_hat, d_hat + self.settings.self_margin))
+            parts.append(self._self_rows(Q, poses, verts, d_hat, d_hat + self.settings.self_margin, lo, hi))
         tm["self"] = tm.get("self", 0.0) + time.perf_counter() - t
         return parts
 
@@ -265,13 +273,14 @@ class CollisionModel:
         return self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
                           FIXED, np.full(int(keep.sum()), d_hat), verts=verts)
 
-    def _segment_rows(self, Q, poses, verts, d_hat, reach, tm):
+    def _segment_rows(self, Q, poses, verts, d_hat, reach, tm, box=None):
         """Rows between waypoints t and t + 1 (see `query`)."""
         parts = []
         t0 = time.perf_counter()
         K = verts.shape[2]
         sv = np.concatenate([verts[:-1], verts[1:]], axis=2)  # (T-1, P, 2K, 3)
-        lo, hi = sv.min(axis=2), sv.max(axis=2)
+        wlo, whi = _box(verts) if box is None else box
+        lo, hi = np.minimum(wlo[:-1], wlo[1:]), np.maximum(whi[:-1], whi[1:])
         mid = None
         fallback = None
         if self.fixed.size:
@@ -517,9 +526,10 @@ class CollisionModel:
         return Contacts(t_idx, val, np.full(R, thr), grad, np.full(R, INTERPOLATED),
                         p_idx, np.full(R, leaf), x, nrm)
 
-    def _self_rows(self, Q, poses, verts, d_hat, reach):
+    def _self_rows(self, Q, poses, verts, d_hat, reach, lo=None, hi=None):
         pairs = self.robot.self_pairs
-        lo, hi = verts.min(axis=2), verts.max(axis=2)
+        if lo is None:
+            lo, hi = _box(verts)
         i, j = pairs[:, 0], pairs[:, 1]
         near = np.all((lo[:, i] <= hi[:, j] + reach) & (hi[:, i] >= lo[:, j] - reach), axis=2)  # (T, K)
         t_idx, k_idx = np.nonzero(near)
