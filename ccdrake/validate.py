@@ -35,6 +35,8 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+import sys
+import types
 import time
 import weakref
 from dataclasses import dataclass, field
@@ -687,3 +689,14 @@ __all__ = [
     "validate",
     "validator_for",
 ]
+
+
+class _CallableModule(types.ModuleType):
+    """Lets ``ccdrake.validate(scene, path)`` (the public front door) call `validate` even though
+    importing this submodule makes ``ccdrake.validate`` the module itself."""
+
+    def __call__(self, scene, path, **kwargs) -> Validation:
+        return validate(scene, path, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule

@@ -108,3 +108,7 @@ def test_settings_validation():
 
 def test_front_door_is_public():
     assert ccdrake.plan is plan and ccdrake.PlanStatus is PlanStatus
+    scene = load("car_gap")
+    # ccdrake.validate is both the submodule and the public function validate(scene, path).
+    assert ccdrake.validate(scene, [scene.start, scene.start]).valid
+    assert not ccdrake.validate(scene, np.linspace(scene.start, scene.goal, 8)).valid
