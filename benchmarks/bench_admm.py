@@ -112,7 +112,6 @@ def main() -> None:
 
     pb = make_path_qp(args.T, args.n, args.collisions, seed=args.seed)
     q2 = pb.q + 1e-3 * np.random.default_rng(args.seed + 1).standard_normal(pb.n)
-    pb2 = QPProblem(P=pb.P, q=q2, A=pb.A, l=pb.l, u=pb.u)
     settings = ADMMSettings(eps_abs=1e-5, eps_rel=1e-5)
     rows = []
 

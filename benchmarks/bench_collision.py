@@ -8,14 +8,14 @@ The path is collision-free but passes close to the boxes (so pairs are active, n
 
 from __future__ import annotations
 
-import statistics
-import time
 
 import numpy as np
 
 from ccdrake.collision import CollisionModel, CollisionSettings
 from ccdrake.geometry.decompose import box_polytope
 from ccdrake.result import machine_info
+
+from common import timed
 from ccdrake.robots import build_robot
 from ccdrake.scenes.model import Box, Obstacle, Scene
 
@@ -46,14 +46,6 @@ def scene_and_path(seed=0):
     return robot, path, [o for o, _ in obstacles], [b for _, b in obstacles]
 
 
-def timed(fn, reps=9):
-    fn()
-    ts = []
-    for _ in range(reps):
-        t = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t)
-    return statistics.median(ts)
 
 
 def main() -> None:

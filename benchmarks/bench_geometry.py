@@ -10,8 +10,6 @@ the machine is shared, absolute figures drift.
 
 from __future__ import annotations
 
-import statistics
-import time
 
 import numpy as np
 
@@ -19,15 +17,13 @@ from ccdrake.geometry import ConvexObject, ExponentialShaping, interpolated_sdf
 from ccdrake.geometry.distance import gjk_distance
 from ccdrake.result import machine_info
 
+from common import timed as _timed
 
-def timed(fn, reps=7):
-    fn()
-    ts = []
-    for _ in range(reps):
-        t = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t)
-    return statistics.median(ts)
+
+def timed_(fn):
+    return _timed(fn, 7)
+
+
 
 
 def main() -> None:
@@ -38,15 +34,15 @@ def main() -> None:
     other = ConvexObject.from_points(rng.normal(size=(40, 3)) * 0.12 + [0.15, 0, 0])
     x = rng.uniform(-0.4, 0.4, size=(100_000, 3))
     inside = float(np.mean(poly.signed_distance(x) <= 0))
-    t_sdf = timed(lambda: poly.signed_distance_and_gradient(x))
+    t_sdf = timed_(lambda: poly.signed_distance_and_gradient(x))
     f = ExponentialShaping(20.0)
-    t_int = timed(lambda: interpolated_sdf(poly, other, 0.4, x, f))
+    t_int = timed_(lambda: interpolated_sdf(poly, other, 0.4, x, f))
     hull = rng.normal(size=(152, 3)) * [0.05, 0.05, 0.12]
     box = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * 0.05
     va = np.broadcast_to(hull, (600, 152, 3)).copy()
     vb = box[None] + (rng.normal(size=(600, 1, 3)) * 0.3 + [0.4, 0, 0])
     res, inter = gjk_distance(va, vb)
-    t_gjk = timed(lambda: gjk_distance(va, vb))
+    t_gjk = timed_(lambda: gjk_distance(va, vb))
     m = machine_info()
     print(f"machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}")
     print(f"polytope: {len(poly.faces)} triangles, {len(poly.normals)} planes; {inside:.0%} of points inside")

@@ -11,7 +11,6 @@ benchmarks/README.md. Success means validated by `ccdrake.validate`.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import statistics
 import sys

@@ -247,7 +247,7 @@ class PathProblem:
         if not autodiff:
             return val
         grad = J.T @ r
-        return InitializeAutoDiff(np.array([val]), grad[None, :] @ ExtractGradient(q))[0]
+        return InitializeAutoDiff(np.array([val]), grad[None, :] @ ExtractGradient(q)).ravel()[0]
 
     # ------------------------------------------------------------------ the NLP view (NlpModel)
     def nlp(self) -> PathNlp:
@@ -324,13 +324,15 @@ class PathNlp:
         gfull = np.zeros((T, n))
         gfull[1:] += 2 * w * np.einsum("tj,tjn->tn", r, Jp[1:])
         gfull[:-1] -= 2 * w * np.einsum("tj,tjn->tn", r, Jp[:-1])
-        rows, cols, data = [], [], []
-        for t in range(T - 1):
-            Jr = np.zeros((3, T * n))
-            Jr[:, (t + 1) * n:(t + 2) * n] = Jp[t + 1]
-            Jr[:, t * n:(t + 1) * n] = -Jp[t]
-            rows.append(sp.csr_matrix(Jr))
-        Jr = sp.vstack(rows).tocsc()[:, self.cols]
+        # Residual Jacobian of r_t = p(X_{t+1}) - p(X_t): block (t, t+1) = J_{t+1}, (t, t) = -J_t.
+        i = np.arange(3 * (T - 1))[:, None].repeat(n, axis=1)  # row of each entry
+        t_of = i // 3
+        col = np.arange(n)[None, :]
+        data = np.concatenate([Jp[1:].reshape(-1, n), -Jp[:-1].reshape(-1, n)])
+        rows = np.concatenate([i, i])
+        cols = np.concatenate([(t_of + 1) * n + col, t_of * n + col])
+        Jr = sp.csc_matrix((data.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * (T - 1), T * n))
+        Jr = Jr[:, self.cols]
         return val, gfull.reshape(-1)[self.cols], (2 * w) * (Jr.T @ Jr)
 
     def constraints(self, x):

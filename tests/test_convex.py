@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 from ccdrake.errors import ProblemError
 from ccdrake.geometry import ConvexObject
+from problems import box
 from reference import polytope_sdf_reference, projection_nnls
 
 
@@ -14,10 +15,6 @@ def random_polytope(rng, n=30):
     return ConvexObject.from_points(rng.normal(size=(n, 3)) * rng.uniform(0.05, 1.0, size=3))
 
 
-def box(lo, hi):
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    return ConvexObject.from_points(corners)
 
 
 def test_box_structure_merges_coplanar_triangles():

@@ -7,12 +7,9 @@ from hypothesis import strategies as st
 
 from ccdrake.errors import SettingsError
 from ccdrake.geometry import ConvexObject, ExponentialShaping, LinearShaping, interpolated_sdf
+from problems import box
 
 
-def box(lo, hi):
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    c = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    return ConvexObject.from_points(c)
 
 
 @pytest.mark.parametrize("shaping", [ExponentialShaping(15.0), ExponentialShaping(40.0), LinearShaping()])

@@ -13,17 +13,11 @@ from scipy.spatial.transform import Rotation
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.geometry import ConvexObject, intersects, polytope_distance
 from ccdrake.geometry.intersect import intersection_graph, penetration_lp
+from problems import box
 
 HYP = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def box(lo, hi, rotation=None, name=""):
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    corners = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
-    if rotation is not None:
-        mid = 0.5 * (lo + hi)
-        corners = (corners - mid) @ np.asarray(rotation).T + mid
-    return ConvexObject.from_points(corners, name=name)
 
 
 def random_hull(rng, n=12, scale=1.0):

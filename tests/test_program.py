@@ -64,3 +64,45 @@ def test_our_sqp_on_the_drake_program_matches_the_matrix_view(car_problem):
     assert c.min() >= -1e-5
     # Cost of eq. (7) from both views agrees.
     assert pb.nlp().cost(ours.x)[0] == pytest.approx(float(np.sum(np.diff(X, axis=0) ** 2)), rel=1e-9)
+
+
+@pytest.fixture(scope="module")
+def wedge_problem():
+    scene = load("franka_wedge")  # pose goal: X_T is free, the task cost pulls it
+    robot = build_robot(scene)
+    col = CollisionModel(robot, decompose_scene(scene))
+    pb = PathProblem(scene, robot, col, 8, scene.safe_distance, path_length_weight=2.0)
+    return scene, robot, pb
+
+
+def test_cost_gradient_with_pose_goal_and_path_length(wedge_problem):
+    scene, robot, pb = wedge_problem
+    nlp = pb.nlp()
+    assert nlp.n == 7 * 7  # start fixed, the other 7 waypoints free
+    rng = np.random.default_rng(0)
+    x = nlp.reduce(np.clip(pb.straight_line(np.array(scene.start) + 0.3) + rng.normal(size=(8, 7)) * 0.05,
+                           robot.lower, robot.upper))
+    f, g, H = nlp.cost(x)
+    h = 1e-6
+    fd = np.array([(nlp.cost(x + h * e)[0] - nlp.cost(x - h * e)[0]) / (2 * h) for e in np.eye(nlp.n)])
+    np.testing.assert_allclose(g, fd, rtol=1e-5, atol=1e-6)
+    assert np.all(np.linalg.eigvalsh(H.toarray()) >= -1e-9)  # Gauss-Newton model is PSD
+    # The Drake program's pose cost is the same function (AutoDiff path).
+    from pydrake.autodiffutils import ExtractGradient, InitializeAutoDiff
+
+    qT = nlp.full(x)[-1]
+    ad = pb._pose_cost_drake(InitializeAutoDiff(qT).reshape(-1))
+    r, J = pb._pose_residual(qT)
+    assert ad.value() == pytest.approx(0.5 * r @ r)
+    np.testing.assert_allclose(ExtractGradient(np.array([ad]))[0], J.T @ r, atol=1e-12)
+
+
+def test_pose_goal_plan_reaches_the_pose():
+    from ccdrake.planner import plan
+
+    scene = load("franka_wedge")
+    r = plan(scene)
+    assert r.success, r.message
+    robot = build_robot(scene)
+    X = robot.frame_pose(r.path[-1], scene.goal.frame)
+    assert np.linalg.norm(X[:3, 3] - scene.goal.pose[:3, 3]) < 0.02

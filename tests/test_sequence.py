@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 import json
 
 import numpy as np
@@ -13,7 +12,6 @@ from scipy import sparse
 from scipy.spatial.transform import Rotation
 
 from ccdrake.errors import ProblemError, SettingsError
-from ccdrake.geometry import ConvexObject
 from ccdrake.geometry.intersect import intersection_graph
 from ccdrake.sequence import (
     LeafSequence,
@@ -22,17 +20,11 @@ from ccdrake.sequence import (
     normalize_edges,
     satisfies_condition1,
 )
+from problems import box
 
 HYP = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def box(lo, hi, rotation=None, name=""):
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    corners = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
-    if rotation is not None:
-        mid = 0.5 * (lo + hi)
-        corners = (corners - mid) @ np.asarray(rotation).T + mid
-    return ConvexObject.from_points(corners, name=name)
 
 
 def cube_at(center, half=0.5, name=""):
