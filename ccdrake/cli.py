@@ -217,7 +217,7 @@ class _StderrHandler(logging.StreamHandler):
 
     @stream.setter
     def stream(self, value) -> None:
-        pass
+        """Ignored: the handler always writes to the current ``sys.stderr``."""
 
 
 def _configure_logging(verbose: bool) -> Callable[[], None]:
