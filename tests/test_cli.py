@@ -7,11 +7,14 @@ import subprocess
 import sys
 from pathlib import Path
 
-import coacd
 import pytest
 
 from ccdrake.cli import COMMANDS, main
 from ccdrake.geometry.decompose import DecompositionSettings, decompose_mesh
+
+from ccdrake.geometry.decompose import _import_coacd
+
+coacd = _import_coacd()  # coacd only through the helper that keeps one C++ runtime
 
 ROOT = Path(__file__).resolve().parents[1]
 COMB = ROOT / "examples" / "meshes" / "comb_rack.obj"

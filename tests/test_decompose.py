@@ -9,7 +9,6 @@ import logging
 import math
 from pathlib import Path
 
-import coacd
 import numpy as np
 import pytest
 import trimesh
@@ -33,6 +32,10 @@ from ccdrake.geometry.decompose import (
     write_obj,
 )
 from ccdrake.scenes.model import Box, Cylinder, MeshShape, Obstacle, Scene, Sphere
+
+from ccdrake.geometry.decompose import _import_coacd
+
+coacd = _import_coacd()  # coacd only through the helper that keeps one C++ runtime
 
 ROOT = Path(__file__).resolve().parents[1]
 MESHES = ROOT / "examples" / "meshes"
@@ -524,3 +527,23 @@ def test_cache_dir_locations(tmp_path, monkeypatch):
     for bad in ("../escape", "/abs"):
         with pytest.raises(ProblemError, match="relative path without '..'"):
             cache_dir(bad)
+
+
+def test_coacd_first_then_drake_in_one_process():
+    """CoACD's static libstdc++ must not break pydrake loaded after it (it used to: std::bad_cast)."""
+    import subprocess
+    import sys
+
+    code = (
+        "from ccdrake.geometry.decompose import decompose_mesh, DecompositionSettings\n"
+        f"decompose_mesh({str(U_BRACKET)!r}, DecompositionSettings(mcts_nodes=4, "
+        "mcts_iterations=20, mcts_max_depth=2, resolution=500), use_cache=False)\n"
+        "import numpy as np\n"
+        "from ccdrake.scenes import load\n"
+        "from ccdrake.validate import validate\n"
+        "s = load('car_gap', check_states=False)\n"
+        "print('valid' if validate(s, [s.start, s.start]).valid else 'invalid')\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip().endswith("valid")

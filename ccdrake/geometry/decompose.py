@@ -270,10 +270,28 @@ def _check_choice(name: str, value, choices: tuple[str, ...]) -> None:
         raise SettingsError(f"{name} must be one of {list(choices)}; got {value!r}")
 
 
+def _import_coacd():
+    """Import coacd, after making the system C++ runtime global.
+
+    The coacd wheel links its own copy of libstdc++ statically; its GNU-unique symbols (type
+    information) then win for the whole process if it loads first, and a later pydrake fails with
+    ``std::bad_cast`` (seen with coacd 1.0.14 and drake 1.51.1: decompose, then build a plant).
+    Loading the system ``libstdc++.so.6`` with RTLD_GLOBAL first keeps one C++ runtime.
+    """
+    import ctypes
+
+    try:
+        ctypes.CDLL("libstdc++.so.6", mode=ctypes.RTLD_GLOBAL)
+    except OSError:  # not a glibc system: no such clash to avoid
+        logger.debug("no system libstdc++.so.6 to preload before coacd")
+    import coacd as module
+
+    return module
+
+
 @functools.lru_cache(maxsize=1)
 def _coacd_parameters() -> frozenset[str]:
-    import coacd
-
+    coacd = _import_coacd()
     return frozenset(inspect.signature(coacd.run_coacd).parameters)
 
 
@@ -591,7 +609,7 @@ def _cache_store(file: Path, key: str, parts: list[np.ndarray]) -> None:
 
 def _run_coacd(mesh: trimesh.Trimesh, settings: DecompositionSettings, where: str
                ) -> list[np.ndarray]:
-    import coacd
+    coacd = _import_coacd()
 
     kwargs = settings.coacd_kwargs()
     coacd.set_log_level("info" if settings.verbose else "error")
