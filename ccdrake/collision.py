@@ -46,6 +46,7 @@ class CollisionSettings:
     fw_max_iter : Frank-Wolfe iterations per query [40].
     fw_smoothing : log-sum-exp temperature of the SDF inside objects during the Frank-Wolfe
         search, m, so it does not stall on the medial-axis kinks; 0 = exact subgradients [5e-4].
+    fw_warm_start : start Frank-Wolfe from the weights of the previous query's same pair [True].
     contact_vertices : extra support-plane rows per fixed pair (see `CollisionModel._rows`) [4].
     contact_band : how far behind the witness along the normal a vertex may lie to get a row, m
         [0.005].
@@ -59,6 +60,7 @@ class CollisionSettings:
     fw_gap_tol: float = 1e-6
     fw_max_iter: int = 40
     fw_smoothing: float = 5e-4
+    fw_warm_start: bool = True
     contact_vertices: int = 4
     contact_band: float = 0.005
     self_collision: bool = True
@@ -178,6 +180,7 @@ class CollisionModel:
             self.object_bounds = np.zeros((0, 2, 3))
         self.fixed = np.arange(len(self.objects))
         self._axes_cache = None
+        self._fw_cache: dict = {}  # (parent, leaf, swept) -> ((T, P) row table, FW weights)
         self.interpolated: list[tuple[int, int]] = []
         self.alphas = np.zeros(0)
         self.alpha = 1.0
@@ -494,10 +497,24 @@ class CollisionModel:
 
         vsets = verts[t_idx, p_idx]
         far = f.threshold(reach)
+        # Warm start from the weights the same (waypoint, piece) pair ended with in the previous
+        # query (SQP iterates move little), when the path has the same number of waypoints.
+        key = (parent, leaf, swept)
+        K = vsets.shape[1]
+        x0 = np.zeros((t_idx.size, K))
+        prev = self._fw_cache.get(key) if self.settings.fw_warm_start else None
+        if prev is not None and prev[0].shape == near.shape and prev[1].shape[1] == K:
+            table, lam_prev = prev
+            j = table[t_idx, p_idx]
+            hit = j >= 0
+            x0[hit] = lam_prev[j[hit]]
         x, _, grad_x, lam, _, _ = frank_wolfe_min(
-            fun, vsets, gap_tol=self.settings.fw_gap_tol, max_iter=self.settings.fw_max_iter,
-            stop_above=far,
+            fun, vsets, x0_weights=x0, gap_tol=self.settings.fw_gap_tol,
+            max_iter=self.settings.fw_max_iter, stop_above=far,
         )
+        table = np.full(near.shape, -1, dtype=np.int64)
+        table[t_idx, p_idx] = np.arange(t_idx.size)
+        self._fw_cache[key] = (table, lam)
         # The value is the EXACT interpolated SDF at the minimiser found on the smoothed function
         # (an upper bound of the exact minimum, within about fw_smoothing of it); the gradient is
         # the smoothed one, which is consistent across neighbouring waypoints.

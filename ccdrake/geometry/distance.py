@@ -328,8 +328,9 @@ def frank_wolfe_min(
 
     fun : called as ``fun(x, rows)`` with points (M', 3) of the pairs ``rows`` (indices into
         the M pairs) still running; returns values (M',) and gradients (M', 3).
-    va : (M, K, 3) vertices. x0_weights : (M, K) starting convex weights (default: the vertex
-        minimising the linearisation at the centroid).
+    va : (M, K, 3) vertices. x0_weights : (M, K) starting convex weights (warm start); rows
+        of zeros (and the default, None) start at the vertex minimising the linearisation at the
+        centroid.
 
     Each iteration moves weight from the worst active vertex (away vertex) to the best vertex
     (Frank-Wolfe vertex). The step is the best of a geometric grid of step lengths (1 down to
@@ -345,12 +346,12 @@ def frank_wolfe_min(
     rows = np.arange(m)
     gs = np.asarray(grid, dtype=float)
     ng = gs.size
-    if x0_weights is None:
-        lam = np.zeros((m, k))
-        _, g_c = fun(va.mean(axis=1), rows)
-        lam[rows, np.argmin(np.einsum("mkj,mj->mk", va, g_c), axis=1)] = 1.0
-    else:
-        lam = np.array(x0_weights, dtype=float)
+    lam = np.zeros((m, k)) if x0_weights is None else np.array(x0_weights, dtype=float)
+    cold = np.flatnonzero(~(lam.sum(axis=1) > 0.5))  # rows without a (valid) warm start
+    if cold.size:
+        lam[cold] = 0.0
+        _, g_c = fun(va[cold].mean(axis=1), rows[cold])
+        lam[cold, np.argmin(np.einsum("mkj,mj->mk", va[cold], g_c), axis=1)] = 1.0
     x = np.einsum("mk,mkj->mj", lam, va)
     val, grad = fun(x, rows)
     gap = np.full(m, np.inf)
