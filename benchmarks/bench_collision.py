@@ -60,9 +60,15 @@ def main() -> None:
     # for timing; the queries run the same Frank-Wolfe work).
     fixed = list(range(10, 30))
     interp = [(i, i + 5) for i in range(5)]
+    cold = CollisionModel(robot, boxes, CollisionSettings(fw_warm_start=False))
+    cold.set_environment(fixed, interp, 0.5)
+    ci = cold.query(path, 0.005)
+    t_interp = timed(lambda: cold.query(path, 0.005))
+    # Warm: Frank-Wolfe starts from the previous query's weights (the planner's default; here
+    # the path does not move between queries, so this is the best case).
     cm.set_environment(fixed, interp, 0.5)
-    ci = cm.query(path, 0.005)
-    t_interp = timed(lambda: cm.query(path, 0.005))
+    cm.query(path, 0.005)
+    t_warm = timed(lambda: cm.query(path, 0.005))
     cm.set_environment(range(len(boxes)))
     cs = cm.query(path, 0.005, segments=True)
     t_seg = timed(lambda: cm.query(path, 0.005, segments=True))
@@ -72,7 +78,8 @@ def main() -> None:
     print(f"fixed objects, one row per pair: {len(cp)} rows in {t_plain * 1e3:.1f} ms (target < 20 ms)")
     print(f"fixed objects with support-plane rows (planner default): {len(c)} rows in {t_fixed * 1e3:.1f} ms; "
           f"phases {', '.join(f'{k} {v * 1e3:.1f}' for k, v in c.timings.items())}")
-    print(f"5 interpolated pairs + 20 fixed: {len(ci)} rows in {t_interp * 1e3:.1f} ms (target < 40 ms)")
+    print(f"5 interpolated pairs + 20 fixed: {len(ci)} rows in {t_interp * 1e3:.1f} ms cold (target < 40 ms), "
+          f"{t_warm * 1e3:.1f} ms warm-started")
     print(f"with swept segment rows: {len(cs)} rows in {t_seg * 1e3:.1f} ms")
 
 
