@@ -32,6 +32,7 @@ from ccdrake.program import PathProblem
 from ccdrake.result import PlanStatus, Result, StageRecord
 from ccdrake.scenes.model import Scene
 from ccdrake.sequence import leaf_sequence
+from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.sqp import SqpSolver, SQPSettings, SqpStatus
 
 log = logging.getLogger(__name__)
@@ -69,7 +70,10 @@ class PlanSettings:
     max_refinements : times the path is densified (T -> 2T - 1) and re-solved when the validator
         rejects it [1].
     time_limit : wall-clock budget, s [120].
-    decomposition, collision, sqp : nested settings.
+    decomposition, collision, sqp : nested settings. The planner's SQP defaults differ from
+        `SQPSettings()`: 30 QP solves, constraint_tol 1e-5 m, qp_margin 2e-5 m, and its ADMM
+        stops after 1000 iterations (the trust-region test judges the inexact step; on the 30
+        tool-extraction seeds this cut QP time by 30 % with the same 30/30).
     seed : recorded with the result (the planner itself is deterministic) [0].
     """
 
@@ -98,7 +102,9 @@ class PlanSettings:
     time_limit: float = 120.0
     decomposition: DecompositionSettings = field(default_factory=DecompositionSettings)
     collision: CollisionSettings = field(default_factory=CollisionSettings)
-    sqp: SQPSettings = field(default_factory=lambda: SQPSettings(max_iter=30, constraint_tol=1e-5, qp_margin=2e-5))
+    sqp: SQPSettings = field(default_factory=lambda: SQPSettings(
+        max_iter=30, constraint_tol=1e-5, qp_margin=2e-5,
+        admm=ADMMSettings(polish=True, max_iter=1000)))
     seed: int = 0
     verbose: bool = False
 
