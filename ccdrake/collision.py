@@ -27,7 +27,7 @@ import numpy as np
 
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.convex import ConvexObject
-from ccdrake.geometry.distance import frank_wolfe_min, gjk_distance, sat_penetration
+from ccdrake.geometry.distance import frank_wolfe_min, gjk_distance, planar_penetration, sat_penetration
 from ccdrake.geometry.interpolate import ExponentialShaping, Shaping
 
 log = logging.getLogger(__name__)
@@ -180,6 +180,7 @@ class CollisionModel:
             self.object_bounds = np.zeros((0, 2, 3))
         self.fixed = np.arange(len(self.objects))
         self._axes_cache = None
+        self.plane_normal = getattr(robot, "plane_normal", None)
         self._fw_cache: dict = {}  # (parent, leaf, swept) -> ((T, P) row table, FW weights)
         self.interpolated: list[tuple[int, int]] = []
         self.alphas = np.zeros(0)
@@ -333,8 +334,10 @@ class CollisionModel:
         point = np.empty((R, 3))
         for m in range(R):  # overlaps of swept hulls are rare on a path near feasibility
             pts = sv[t_idx[m], p_idx[m]]
-            hull = ConvexObject.from_points(pts)
-            pen = sat_penetration(hull, self.objects[o_idx[m]], np.eye(4))
+            if self.plane_normal is not None:
+                pen = planar_penetration(pts, self.objects[o_idx[m]].vertices, self.plane_normal)
+            else:
+                pen = sat_penetration(ConvexObject.from_points(pts), self.objects[o_idx[m]], np.eye(4))
             u = pen.normal[0]
             proj = pts @ u
             feat = proj <= proj.min() + 1e-9 + 1e-3 * max(0.0, -pen.distance[0])
@@ -412,7 +415,13 @@ class CollisionModel:
                 X_wb, shape_b = np.eye(4), self.objects[obj_idx[m]]
             else:  # a second robot piece (self-collision)
                 X_wb, shape_b = poses[t_idx[m], self.piece_body[piece_b[m]]], pieces[piece_b[m]].shape
-            pen = sat_penetration(pieces[p_idx[m]].shape, shape_b, np.linalg.solve(X_wb, X_wa))
+            if self.plane_normal is not None:  # a planar robot: depth within its plane
+                wa = va[m]
+                wb = shape_b.vertices @ X_wb[:3, :3].T + X_wb[:3, 3]
+                pen = planar_penetration(wa, wb, self.plane_normal)
+                X_wb = np.eye(4)  # results are in the world frame already
+            else:
+                pen = sat_penetration(pieces[p_idx[m]].shape, shape_b, np.linalg.solve(X_wb, X_wa))
             R, t = X_wb[:3, :3], X_wb[:3, 3]
             dist[m] = pen.distance[0]
             pa[m] = R @ pen.point_a[0] + t

@@ -86,3 +86,28 @@ def test_frank_wolfe_matches_dense_sampling():
             assert val[i] <= ref + 2e-3  # FW finds at least as low as 20k random samples, within smoothing
             assert p.signed_distance(x[i][None])[0] <= 1e-9  # the minimiser is in the piece
         np.testing.assert_allclose(lam.sum(axis=1), 1.0)
+
+
+def test_planar_penetration_measures_depth_in_the_plane():
+    from ccdrake.geometry.distance import planar_penetration
+
+    # A 0.4 x 0.2 x 0.1 car centred at z = 0 pushed 3 cm into a wall that stands on z = 0: in 3-D
+    # the shortest way out is down (5 cm, through the floor), which a planar robot cannot take.
+    car = _box_vertices([0.0, 0.0, 0.0], [0.4, 0.2, 0.1])
+    wall = _box_vertices([0.0, 0.12, 0.15], [1.0, 0.1, 0.3])  # spans y 0.07..0.17: 3 cm overlap
+    a = ConvexObject.from_points(car)
+    b = ConvexObject.from_points(wall)
+    full = sat_penetration(a, b, np.eye(4))
+    assert full.distance[0] == pytest.approx(-0.03)  # here sideways is shorter than down
+    deep = _box_vertices([0.0, 0.12, 0.15], [1.0, 0.16, 0.3])  # spans y 0.04..0.2: 6 cm overlap
+    full = sat_penetration(a, ConvexObject.from_points(deep), np.eye(4))
+    assert full.distance[0] == pytest.approx(-0.05) and abs(full.normal[0][2]) == pytest.approx(1.0)
+    pen = planar_penetration(car, deep, [0, 0, 1])
+    assert pen.distance[0] == pytest.approx(-0.06)
+    np.testing.assert_allclose(pen.normal[0], [0, -1, 0], atol=1e-12)  # move the car to -y
+    np.testing.assert_allclose(pen.point_a[0] - pen.point_b[0], pen.distance[0] * pen.normal[0], atol=1e-12)
+
+
+def _box_vertices(center, size):
+    c, h = np.asarray(center, float), np.asarray(size, float) / 2
+    return c + h * np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])

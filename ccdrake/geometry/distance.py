@@ -303,6 +303,50 @@ def sat_penetration(a: ConvexObject, b: ConvexObject, X_ba: np.ndarray) -> PairD
     return PairDistance(np.array([best_sep]), p_a[None], p_b[None], u[None], np.array([0]))
 
 
+def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDistance:
+    """Signed distance of overlapping hulls for a robot that moves only in a plane.
+
+    va, vb : (Ka, 3), (Kb, 3) vertices; plane_normal : (3,). A planar robot cannot leave an
+    overlap along the normal, so the depth is the minimum translation IN the plane: the 2-D
+    separating-axis test of the two hulls projected on the plane (axes: the edge normals of both
+    projected convex polygons). Witnesses follow `sat_penetration`'s rule (the support vertex of
+    the body that does not own the axis, lifted along the axis onto the other's support line).
+    """
+    from scipy.spatial import ConvexHull
+
+    n = np.asarray(plane_normal, float)
+    n = n / np.linalg.norm(n)
+    e1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(n, e1)
+    E = np.stack([e1, e2])  # (2, 3): plane coordinates
+
+    def edge_normals(v):
+        p = v @ E.T
+        hull = ConvexHull(p)
+        ring = p[hull.vertices]  # counter-clockwise
+        d = np.roll(ring, -1, axis=0) - ring
+        nrm = np.stack([d[:, 1], -d[:, 0]], axis=1)  # outward for a CCW ring
+        return nrm / np.linalg.norm(nrm, axis=1, keepdims=True)
+
+    na, nb = edge_normals(va), edge_normals(vb)
+    axes2 = np.concatenate([na, nb, -na, -nb])
+    owner_a = np.concatenate([np.ones(len(na), bool), np.zeros(len(nb), bool)] * 2)
+    axes = axes2 @ E  # back to 3-D, in the plane
+    pa = va @ axes.T
+    pb = vb @ axes.T
+    sep = pa.min(axis=0) - pb.max(axis=0)
+    k = int(np.argmax(sep))
+    u, best = axes[k], float(sep[k])
+    if owner_a[k]:  # a's edge against b's support vertex
+        p_b = vb[np.argmax(pb[:, k])]
+        p_a = p_b + best * u
+    else:
+        p_a = va[np.argmin(pa[:, k])]
+        p_b = p_a - best * u
+    return PairDistance(np.array([best]), p_a[None], p_b[None], u[None], np.array([0]))
+
+
 def _line_closest(p0, p1, q0, q1):
     """Closest points of the lines through (p0, p1) and (q0, q1) (non-parallel)."""
     d1, d2, r = p1 - p0, q1 - q0, p0 - q0

@@ -110,7 +110,7 @@ def build_car(scene=None, *, size=None, decomposition=None) -> RobotModel:
         pieces += attached_pieces(scene, attached, [BODY], decomposition)
         pairs += attached_self_pairs(pieces, 1, attached, [BODY])
         hook = attached_hook(scene, attached)
-    return RobotModel(
+    model = RobotModel(
         name="car",
         plant=plant,
         joint_names=[f"{JOINT}_x", f"{JOINT}_y", f"{JOINT}_theta"],
@@ -120,3 +120,5 @@ def build_car(scene=None, *, size=None, decomposition=None) -> RobotModel:
         loader=load,
         geometry_hook=hook,
     )
+    model.plane_normal = np.array([0.0, 0.0, 1.0])  # it moves in the world xy-plane only
+    return model

@@ -145,6 +145,9 @@ class RobotModel:
         self.self_pairs = np.asarray(self_pairs, dtype=np.int64).reshape(-1, 2)
         self.self_pairs.setflags(write=False)
         self.finger_opening = finger_opening
+        # Normal of the plane a planar robot moves in (None: it moves in 3-D). Penetration
+        # depths are then measured along directions in that plane, the only ones it can move.
+        self.plane_normal: np.ndarray | None = None
         self._loader = loader
         self._geometry_hook = geometry_hook
         self._body_objs = [plant.GetBodyByName(b) for b in self.bodies]
