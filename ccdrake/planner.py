@@ -24,7 +24,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ccdrake.collision import CollisionModel, CollisionSettings, front_alpha
+from ccdrake.collision import INTERPOLATED, CollisionModel, CollisionSettings, front_alpha
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.decompose import DecompositionSettings, decompose_scene
 from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping
@@ -334,11 +334,23 @@ class _Planner:
                 X, alpha = X_new, a_next
                 if s.adaptive_alpha:
                     step = min(2.0 * step, 1.0)
+            elif not self._interpolated_violated(problem, X_new):
+                # The leaf objects are cleared; what is violated is fixed geometry, which a smaller
+                # alpha step cannot help with: move on (the final stage decides).
+                X, alpha, ok_all = X_new, a_next, False
             elif s.adaptive_alpha and (a_next - alpha) / 2 >= s.min_alpha_step:
                 step = (a_next - alpha) / 2  # retry from the previous path with a smaller step
             else:
                 X, alpha, ok_all = X_new, a_next, False  # keep going; the final stage decides
         return X, ok_all
+
+    def _interpolated_violated(self, problem, X) -> bool:
+        """Whether any interpolated (leaf) row is violated at path X (one collision query)."""
+        t = time.perf_counter()
+        c, _ = problem.constraint.rows(X)
+        self.collision_time += time.perf_counter() - t
+        kind = problem.constraint.last_contacts.kind[problem.constraint.kept]
+        return bool(np.any(c[kind == INTERPOLATED] < -self.s.sqp.constraint_tol))
 
     def _stage(self, problem, X, kind, k, alpha, fixed, interp, force=False, tau=None):
         """One subproblem: set the environment in place, refine the path by SQP.

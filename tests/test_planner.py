@@ -112,3 +112,34 @@ def test_front_door_is_public():
     # ccdrake.validate is both the submodule and the public function validate(scene, path).
     assert ccdrake.validate(scene, [scene.start, scene.start]).valid
     assert not ccdrake.validate(scene, np.linspace(scene.start, scene.goal, 8)).valid
+
+
+def test_alpha_steps_shrink_only_for_leaf_violations(monkeypatch):
+    """A failed stage halves the alpha step only when the leaf objects are what is violated."""
+    from ccdrake import planner as mut
+
+    p = mut._Planner(load("car_gap"), PlanSettings(), None, 0.0)
+    p.t0 = __import__("time").perf_counter()
+    calls = []
+
+    def fake_stage(problem, X, kind, k, alphas, env, interp, tau=None, force=False):
+        calls.append(tau)
+        return X, False  # every subproblem "fails"
+
+    class Col:
+        objects = None
+
+    class Pb:
+        collision = Col()
+
+    monkeypatch.setattr(p, "_stage", fake_stage)
+    s = dataclasses.replace(PlanSettings(), alpha_schedule="uniform", alpha_step=0.25)
+    p.s = s
+    monkeypatch.setattr(p, "_interpolated_violated", lambda problem, X: False)
+    p._leaf_set(Pb(), np.zeros((3, 3)), 0, [0], [(0, 1)])
+    assert calls == [0.25, 0.5, 0.75, 1.0]  # fixed geometry violated: no retries
+    calls.clear()
+    monkeypatch.setattr(p, "_interpolated_violated", lambda problem, X: True)
+    p._leaf_set(Pb(), np.zeros((3, 3)), 0, [0], [(0, 1)])
+    assert calls[:3] == [0.25, 0.125, 0.0625]  # leaf violated: halve and retry
+    assert len(calls) > 10
