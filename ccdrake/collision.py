@@ -180,6 +180,7 @@ class CollisionModel:
             self.object_bounds = np.zeros((0, 2, 3))
         self.fixed = np.arange(len(self.objects))
         self._axes_cache = None
+        self.version = 0
         self.plane_normal = getattr(robot, "plane_normal", None)
         self._fw_cache: dict = {}  # (parent, leaf, swept) -> ((T, P) row table, FW weights)
         self.interpolated: list[tuple[int, int]] = []
@@ -199,6 +200,7 @@ class CollisionModel:
             raise SettingsError(f"alpha must be in [0, 1]; got {alpha}")
         self.fixed = np.asarray(sorted(set(int(i) for i in fixed)), dtype=np.int64)
         self.alphas = a
+        self.version += 1  # lets callers cache results per environment
         self.alpha = float(a.max()) if a.size else 1.0
 
     # ------------------------------------------------------------------ queries

@@ -83,11 +83,28 @@ class CollisionConstraint:
         self.problem = problem
         self.description = f"ccdrake_collision_{uuid.uuid4().hex[:8]}"
         self.last_contacts = None
+        self.kept = None
         self.n_evals = 0
+        self._memo: list = []
 
     # --- the SQP's view: all near pairs as rows, on the free variables
     def rows(self, X_full: np.ndarray):
-        """Rows ``c + J dX >= 0`` at the full path X (T, n): c (R,), J sparse (R, T*n)."""
+        """Rows ``c + J dX >= 0`` at the full path X (T, n): c (R,), J sparse (R, T*n).
+
+        The last two evaluations are memoised per environment version (a stage's feasibility
+        check and the SQP's first evaluation ask for the same path).
+        """
+        X_full = np.asarray(X_full, dtype=float)
+        key = (self.problem.collision.version, X_full.shape, X_full.tobytes())
+        for k, val in self._memo:
+            if k == key:
+                self.last_contacts, self.kept = val[2], val[3]
+                return val[0], val[1]
+        c, J = self._rows(X_full)
+        self._memo = [(key, (c, J, self.last_contacts, self.kept))] + self._memo[:1]
+        return c, J
+
+    def _rows(self, X_full: np.ndarray):
         pb = self.problem
         T, n = pb.T, pb.n
         col = pb.collision
