@@ -289,12 +289,17 @@ class _Planner:
             self.clock.add("validation", time.perf_counter() - t)
         self.clock.add("collision", self.collision_time)
         self.clock.add("qp", self.qp_time)
+        last = self.stages[-1]  # the final (or refine) solve
         if val.valid:
             status, msg = PlanStatus.SOLVED, ""
         elif timed_out or self.elapsed() > s.time_limit:
             status, msg = PlanStatus.TIME_LIMIT, val.summary()
+        elif last.status == SqpStatus.QP_FAILURE.value:
+            status, msg = PlanStatus.SOLVER_ERROR, val.summary()
         elif final_ok:
             status, msg = PlanStatus.APPROXIMATE, val.summary()
+        elif last.status == SqpStatus.ITERATION_LIMIT.value:
+            status, msg = PlanStatus.ITERATION_LIMIT, val.summary()
         else:
             status, msg = PlanStatus.INFEASIBLE, val.summary()
         if failed and status != PlanStatus.SOLVED:

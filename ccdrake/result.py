@@ -25,10 +25,10 @@ class PlanStatus(str, Enum):
     APPROXIMATE = "approximate"  #: the optimiser converged but the validator rejects the path
     INVALID_START = "invalid_start"  #: the start is out of limits or in collision
     INVALID_GOAL = "invalid_goal"  #: the goal is out of limits or in collision
-    INFEASIBLE = "infeasible"  #: a subproblem could not be made feasible
-    ITERATION_LIMIT = "iteration_limit"  #: the SQP ran out of iterations in a stage
+    INFEASIBLE = "infeasible"  #: the final solve ended infeasible (at its largest penalty)
+    ITERATION_LIMIT = "iteration_limit"  #: the final solve ran out of QP solves while infeasible
     TIME_LIMIT = "time_limit"  #: the planner's time budget ran out
-    SOLVER_ERROR = "solver_error"  #: a QP or SQP backend failed
+    SOLVER_ERROR = "solver_error"  #: a QP backend failed in the final solve
 
 
 @dataclass

@@ -143,3 +143,12 @@ def test_alpha_steps_shrink_only_for_leaf_violations(monkeypatch):
     p._leaf_set(Pb(), np.zeros((3, 3)), 0, [0], [(0, 1)])
     assert calls[:3] == [0.25, 0.125, 0.0625]  # leaf violated: halve and retry
     assert len(calls) > 10
+
+
+def test_iteration_limit_status():
+    # Without interpolation and one QP solve, the straight line through the slit stays infeasible.
+    settings = PlanSettings.from_dict({"interpolation": False, "final_max_iter": 1, "max_refinements": 0})
+    r = plan(load("car_gap"), settings)
+    assert r.status == PlanStatus.ITERATION_LIMIT and not r.success
+    assert r.stages[-1].kind == "final" and r.stages[-1].status == "iteration_limit"
+    assert r.stages[-1].violation > 0.01
