@@ -126,7 +126,35 @@ def _add_plan(p: argparse.ArgumentParser) -> None:
                    help="all objects from the start (the paper's ablation)")
     p.add_argument("--waypoints", type=int, default=None, help="number of waypoints T (default 32)")
     p.add_argument("--time-limit", type=float, default=None, help="planner budget in s (default 120)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
+                   help="override a planner setting, e.g. --set waypoints=48 --set sqp.max_iter=50 "
+                        "(values read as YAML; repeatable; see PlanSettings)")
     p.add_argument("--quiet", action="store_true", help="no per-stage progress lines")
+
+
+def parse_overrides(items: list[str]) -> dict:
+    """``["a=1", "sqp.max_iter=50"]`` -> ``{"a": 1, "sqp": {"max_iter": 50}}`` (values as YAML)."""
+    import yaml
+
+    from ccdrake.errors import SettingsError
+
+    out: dict = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise SettingsError(f"--set expects KEY=VALUE; got {item!r}")
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise SettingsError(f"--set {key}: value {text!r} is not valid YAML ({exc})") from exc
+        node = out
+        parts = key.strip().split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise SettingsError(f"--set {key}: {part!r} is set both as a value and as a group")
+        node[parts[-1]] = value
+    return out
 
 
 def _progress_printer(enabled: bool):
@@ -156,6 +184,8 @@ def _run_plan(args: argparse.Namespace) -> int:
     if args.time_limit is not None:
         kw["time_limit"] = args.time_limit
     settings = dataclasses.replace(PlanSettings(), **kw)
+    if args.overrides:
+        settings = PlanSettings.from_dict(parse_overrides(args.overrides), base=settings, source="--set")
     result = plan(scene, settings, progress=_progress_printer(not args.quiet))
     out = result.save(args.out)
     print(f"{scene.name or args.scene}: {result.summary()} -> {out}")

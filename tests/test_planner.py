@@ -152,3 +152,18 @@ def test_iteration_limit_status():
     assert r.status == PlanStatus.ITERATION_LIMIT and not r.success
     assert r.stages[-1].kind == "final" and r.stages[-1].status == "iteration_limit"
     assert r.stages[-1].violation > 0.01
+
+
+def test_cli_plan_with_overrides(tmp_path, capsys):
+    from ccdrake.cli import main, parse_overrides
+
+    assert parse_overrides(["waypoints=20", "sqp.max_iter=7", "shaping=linear"]) == {
+        "waypoints": 20, "sqp": {"max_iter": 7}, "shaping": "linear"}
+    out = tmp_path / "r.json"
+    assert main(["plan", "car_gap", "--out", str(out), "--quiet", "--set", "waypoints=20"]) == 0
+    r = Result.load(out)
+    assert r.success and r.path.shape[0] == 20 and r.settings["waypoints"] == 20
+    assert "solved" in capsys.readouterr().out
+    assert main(["plan", "car_gap", "--out", str(out), "--set", "speed=3"]) == 2
+    assert "unknown planner setting 'speed'" in capsys.readouterr().err
+    assert main(["plan", "car_gap", "--out", str(out), "--set", "waypoints"]) == 2
