@@ -326,7 +326,6 @@ class CollisionModel:
         contributes, each part taken at the mean of that pose's feature vertices.
         """
         t_idx, p_idx, o_idx = pairs
-        n = self.robot.n_dof
         R = t_idx.size
         dist = np.empty(R)
         normal = np.empty((R, 3))
@@ -353,7 +352,6 @@ class CollisionModel:
         Jb = self._jacobian_rows(Q, poses, t_idx + 1, bodies, pa_u)
         ga = wt[:, None] * np.einsum("rj,rjn->rn", normal, Ja)
         gb = (1.0 - wt)[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
-        del n
         return Contacts(t_idx, dist, np.full(R, d_hat), ga, np.full(R, FIXED), p_idx, o_idx, point, normal,
                         t_idx + 1, gb)
 

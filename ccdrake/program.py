@@ -291,7 +291,6 @@ class PathNlp:
         fixed_cols = np.setdiff1d(np.arange(T * n), self.cols)
         self.H_fx = H[self.cols][:, fixed_cols].tocsc()
         self.fixed_cols = fixed_cols
-        self._template = problem.straight_line() if problem.pose_goal is None else None
         self.base = np.zeros((T, n))
         self.base[0] = problem.scene.start
         if problem.pose_goal is None:
