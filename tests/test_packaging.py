@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import sysconfig
 import zipfile
 from pathlib import Path
 
@@ -34,6 +35,14 @@ def test_plan_from_the_wheel_in_a_fresh_venv(wheel, tmp_path):
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)],
                    check=True)
     py = venv / "bin" / "python"
+    # --system-site-packages reaches the base interpreter only; when the tests run in a venv
+    # the dependencies live in its site-packages, so the new venv is pointed at them too (a
+    # plain path: their .pth files, the editable ccdrake among them, are not processed).
+    where = "import sysconfig; print(sysconfig.get_paths()['purelib'])"
+    new_site = subprocess.run([str(py), "-c", where], check=True, capture_output=True,
+                              text=True).stdout.strip()
+    ours = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
+    (Path(new_site) / "_deps_of_the_test_env.pth").write_text("\n".join(sorted(ours)) + "\n")
     subprocess.run([str(py), "-m", "pip", "install", "-q", "--no-deps", "--force-reinstall",
                     str(wheel)], check=True, capture_output=True)
     code = (
