@@ -564,9 +564,10 @@ class CollisionModel:
             j = table[t_idx, p_idx]
             hit = j >= 0
             x0[hit] = lam_prev[j[hit]]
-        x, _, grad_x, lam, _, _, val = frank_wolfe_interpolated(
+        fw = frank_wolfe_interpolated(
             v1, v2, a, f, vsets, x0_weights=x0, gap_tol=self.settings.fw_gap_tol,
             max_iter=self.settings.fw_max_iter, stop_above=far, smoothing=tau)
+        x, grad_x, lam, val = fw.x, fw.grad, fw.weights, fw.exact
         table = np.full(near.shape, -1, dtype=np.int64)
         table[t_idx, p_idx] = np.arange(t_idx.size)
         self._fw_cache[key] = (table, lam)

@@ -78,7 +78,8 @@ def test_frank_wolfe_matches_dense_sampling():
             return ((1 - alpha) * f.value(s1) + alpha * f.value(s2),
                     ((1 - alpha) * f.derivative(s1))[:, None] * g1 + (alpha * f.derivative(s2))[:, None] * g2)
 
-        x, _, _, lam, _, _ = frank_wolfe_min(fun, va, max_iter=60)
+        fw = frank_wolfe_min(fun, va, max_iter=60)
+        x, lam = fw.x, fw.weights
         val, _ = interpolated_sdf(v1, v2, alpha, x, f)
         for i, p in enumerate(pieces):
             w = rng.dirichlet(np.ones(len(p.vertices)) * 0.3, size=20000)

@@ -25,6 +25,7 @@ from __future__ import annotations
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -382,6 +383,18 @@ def _line_closest(p0, p1, q0, q1):
     return p0 + s * d1, q0 + t * d2
 
 
+class FrankWolfeResult(NamedTuple):
+    """The end of a batched Frank-Wolfe search, one row per pair."""
+
+    x: np.ndarray  # (M, 3) minimiser found
+    value: np.ndarray  # (M,) value of the (smoothed) function at x
+    grad: np.ndarray  # (M, 3) its gradient at x
+    weights: np.ndarray  # (M, K) convex weights of x over the vertices (the next warm start)
+    gap: np.ndarray  # (M,) duality gap, a bound on value - min where the function is smooth
+    iterations: np.ndarray  # (M,)
+    exact: np.ndarray | None = None  # (M,) unsmoothed value at x (interpolated search only)
+
+
 def frank_wolfe_min(
     fun: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
     va: np.ndarray,
@@ -408,7 +421,7 @@ def frank_wolfe_min(
     tried the same way, and a pair that neither improves stops. The duality gap
     ``grad . (x - s)`` bounds ``value - min`` where ``fun`` is differentiable; a pair whose lower
     bound ``value - gap`` exceeds ``stop_above`` is certainly out of interest and stops early.
-    Returns (x (M, 3), value (M,), grad (M, 3), weights (M, K), gap (M,), iterations (M,)).
+    Returns a `FrankWolfeResult` (``exact`` None).
     """
     m, k, _ = va.shape
     rows = np.arange(m)
@@ -473,7 +486,7 @@ def frank_wolfe_min(
         lam[upd] /= lam[upd].sum(axis=1, keepdims=True)
         x[upd] = np.einsum("mk,mkj->mj", lam[upd], va[upd])
         val[upd], grad[upd] = v_new[improved], g_new[improved]
-    return x, val, grad, lam, gap, iters
+    return FrankWolfeResult(x, val, grad, lam, gap, iters)
 
 
 _TRIS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -497,8 +510,7 @@ def frank_wolfe_interpolated(v1: ConvexObject, v2: ConvexObject, alpha: float, s
 
     Same iteration and results as `frank_wolfe_min` with ``fun`` the interpolated SDF smoothed
     inside by ``smoothing`` (m); ``shaping`` is an `ExponentialShaping` or `LinearShaping`.
-    Returns (x (M, 3), value (M,), grad (M, 3), weights (M, K), gap (M,), iterations (M,),
-    exact value at x (M,)).
+    Returns a `FrankWolfeResult` whose ``exact`` is the unsmoothed value at x.
     """
     from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping
 
@@ -519,4 +531,4 @@ def frank_wolfe_interpolated(v1: ConvexObject, v2: ConvexObject, alpha: float, s
                         _triangles(v2), float(alpha), kind, eta, cap, float(smoothing),
                         float(gap_tol), int(max_iter), float(stop_above),
                         np.asarray(grid, dtype=float), x, val, grad, val_exact, gap, iters)
-    return x, val, grad, lam, gap, iters, val_exact
+    return FrankWolfeResult(x, val, grad, lam, gap, iters, val_exact)
