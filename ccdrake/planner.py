@@ -299,14 +299,44 @@ class _Planner:
         )
 
     def run(self) -> Result:
+        """Algorithm 2: set-up, V_init and the leaf sets, the final solve, validation."""
+        early = self._setup()
+        if early is not None:
+            return early
+        problem, seq, robot = self.problem, self.seq, self.robot
+        X = self._initial_path(problem)
+        n_all = len(self.objects)
+        end_kw = dict(sequence=None if seq is None else seq.as_dict(), n_objects=n_all,  # Ctrl-C
+                      n_initial=n_all if seq is None else len(seq.initial))  # Ctrl-C
+        if interrupt.stop_requested():  # Ctrl-C: stop at this stage boundary
+            return self._interrupted(X, robot, problem, end_kw)  # Ctrl-C
+        if problem.free_end:
+            X = self._stage(problem, X, "initial_path", None, 1.0, [], [], force=True)[0]
+        X, failed, timed_out = self._continuation(problem, X, seq)
+        if interrupt.stop_requested():  # Ctrl-C: stop at this stage boundary
+            return self._interrupted(X, robot, problem, end_kw)  # Ctrl-C
+        X, final_ok, val, problem = self._final(problem, X)
+        self.clock.add("collision", self.collision_time)
+        self.clock.add("qp", self.qp_time)
+        status, msg = self._status(val, final_ok, timed_out)
+        if failed and status != PlanStatus.SOLVED:
+            msg = f"failed stages: {', '.join(failed)}; " + msg
+        return self._result(
+            status, X, msg, validation=val.as_dict(), cost=float(np.sum(np.diff(X, axis=0) ** 2)),
+            min_clearance=float(val.min_clearance), iterations=self.n_iter,
+            end_handling={**problem.end_handling.as_dict(), "goal_set": self.goal_set}, **end_kw,
+        )
+
+    def _setup(self) -> Result | None:
+        """Robot, end-state checks (the independent checker), V_tot, Algorithm 1, the collision
+        model and the program; a Result when the start or goal is invalid, else None."""
         from ccdrake.robots import build_robot
-        from ccdrake.validation import check_state, validate
+        from ccdrake.validation import check_state
 
         s, scene = self.s, self.scene
         t = time.perf_counter()
         robot = build_robot(scene, decomposition=s.decomposition)
         self.clock.add("robot", time.perf_counter() - t)
-        # End states: validated with the independent checker first.
         t = time.perf_counter()
         st = check_state(scene, scene.start, robot=robot)
         if not st.valid:
@@ -328,53 +358,60 @@ class _Planner:
         t = time.perf_counter()
         col = CollisionModel(robot, objects, s.collision)
         self.shaping = s.make_shaping()
-        c_start = float(np.min(col.clearance(scene.start[None], 0.0)))
-        c_goal = np.inf
+        self.c_start = float(np.min(col.clearance(scene.start[None], 0.0)))
+        self.c_goal = np.inf
         if not scene.free_goal:
-            c_goal = float(np.min(col.clearance(np.asarray(scene.goal)[None], 0.0)))
+            self.c_goal = float(np.min(col.clearance(np.asarray(scene.goal)[None], 0.0)))
         T, self.step_limit = self._discretize(robot, col)
-        problem = self._problem(robot, col, T, c_start, c_goal)
+        self.problem = self._problem(robot, col, T, self.c_start, self.c_goal)
         self.clock.add("setup", time.perf_counter() - t)
-        self.robot, self.col, self.objects = robot, col, objects
-        sqp = Sqp(s.sqp)
-        self.sqp = sqp
+        self.robot, self.col, self.objects, self.seq = robot, col, objects, seq
+        self.sqp = Sqp(s.sqp)
         self.n_iter = 0
         self.collision_time = 0.0
         self.qp_time = 0.0
-        # Initial path ignoring collisions (Algorithm 2, line 3).
+        return None
+
+    def _initial_path(self, problem) -> np.ndarray:
+        """The path that ignores collisions (Algorithm 2, line 3): the straight line, the start
+        repeated for a free end, or the car driving along the line."""
+        scene = self.scene
+        T = problem.T
         X = problem.straight_line() if not problem.free_end else np.tile(scene.start, (T, 1))
         if getattr(scene, "nonholonomic", False):  # issue 9 hook: the car drives the line
             from ccdrake.nonholonomic import initial_path
 
             X = initial_path(scene.start, scene.goal, T, scene.reverse)
-        n_all = len(objects)
-        end_kw = dict(sequence=None if seq is None else seq.as_dict(), n_objects=n_all,  # Ctrl-C
-                      n_initial=n_all if seq is None else len(seq.initial))  # Ctrl-C
-        if interrupt.stop_requested():  # Ctrl-C: stop at this stage boundary
-            return self._interrupted(X, robot, problem, end_kw)  # Ctrl-C
-        if problem.free_end:
-            X = self._stage(problem, X, "initial_path", None, 1.0, [], [], force=True)[0]
-        failed = []
-        timed_out = False
-        if seq is not None:
-            env = list(seq.initial)
-            X, ok = self._stage(problem, X, "initial", None, 1.0, env, [])
+        return X
+
+    def _continuation(self, problem, X, seq):
+        """V_init, then each leaf set with its alphas (Algorithm 2, lines 4-12); returns the
+        path, the names of the failed stages and whether the time limit (or Ctrl-C) cut it."""
+        failed: list[str] = []
+        if seq is None:  # no interpolation: the final solve faces every object at once
+            return X, failed, False
+        env = list(seq.initial)
+        X, ok = self._stage(problem, X, "initial", None, 1.0, env, [])
+        if not ok:
+            failed.append("initial")
+        for k, leaf_set in enumerate(seq.leaf_sets):
+            if self.elapsed() > self.s.time_limit or interrupt.stop_requested():  # (or Ctrl-C)
+                return X, failed, True
+            interp = [(seq.parent[j], j) for j in leaf_set]
+            X, ok = self._leaf_set(problem, X, k, env, interp)
             if not ok:
-                failed.append("initial")
-            for k, leaf_set in enumerate(seq.leaf_sets):
-                if self.elapsed() > s.time_limit or interrupt.stop_requested():  # (or Ctrl-C)
-                    timed_out = True
-                    break
-                interp = [(seq.parent[j], j) for j in leaf_set]
-                X, ok = self._leaf_set(problem, X, k, env, interp)
-                if not ok:
-                    failed.append(f"leaf set {k}")
-                env = env + list(leaf_set)
-        if interrupt.stop_requested():  # Ctrl-C: stop at this stage boundary
-            return self._interrupted(X, robot, problem, end_kw)  # Ctrl-C
-        X, ok = self._stage(problem, X, "final", None, 1.0, list(range(n_all)), [], force=True)
-        final_ok = ok
-        # Validation, with densification if the validator finds a gap between waypoints.
+                failed.append(f"leaf set {k}")
+            env = env + list(leaf_set)
+        return X, failed, False
+
+    def _final(self, problem, X):
+        """The final solve on every object, validated; densified and re-solved while the
+        validator finds a gap between waypoints. Returns (X, final solve ok, validation, the
+        problem of the last solve)."""
+        from ccdrake.validation import validate
+
+        s, scene, robot, n_all = self.s, self.scene, self.robot, len(self.objects)
+        X, final_ok = self._stage(problem, X, "final", None, 1.0, list(range(n_all)), [], force=True)
         t = time.perf_counter()
         val = validate(scene, X, robot=robot)
         self.clock.add("validation", time.perf_counter() - t)
@@ -384,36 +421,31 @@ class _Planner:
             refinements += 1
             Xd = self._densify(X)
             t = time.perf_counter()
-            problem = self._problem(robot, col, Xd.shape[0], c_start, c_goal)
+            problem = self._problem(robot, self.col, Xd.shape[0], self.c_start, self.c_goal)
             self.clock.add("setup", time.perf_counter() - t)
-            X, final_ok = self._stage(problem, Xd, "refine", None, 1.0, list(range(n_all)), [], force=True)
+            X, final_ok = self._stage(problem, Xd, "refine", None, 1.0, list(range(n_all)), [],
+                                      force=True)
             t = time.perf_counter()
             val = validate(scene, X, robot=robot)
             self.clock.add("validation", time.perf_counter() - t)
-        self.clock.add("collision", self.collision_time)
-        self.clock.add("qp", self.qp_time)
+        return X, final_ok, val, problem
+
+    def _status(self, val, final_ok: bool, timed_out: bool) -> tuple[PlanStatus, str]:
+        """The plan's status: SOLVED only when validated; otherwise what stopped it."""
         last = self.stages[-1]  # the final (or refine) solve
         if val.valid:
-            status, msg = PlanStatus.SOLVED, ""
-        elif interrupt.stop_requested():  # Ctrl-C during the final solve: no refinement
-            status, msg = PlanStatus.INTERRUPTED, "interrupted before the refinement; " + val.summary()
-        elif timed_out or self.elapsed() > s.time_limit:
-            status, msg = PlanStatus.TIME_LIMIT, val.summary()
-        elif last.status == SqpStatus.QP_FAILURE.value:
-            status, msg = PlanStatus.SOLVER_ERROR, val.summary()
-        elif final_ok:
-            status, msg = PlanStatus.APPROXIMATE, val.summary()
-        elif last.status == SqpStatus.ITERATION_LIMIT.value:
-            status, msg = PlanStatus.ITERATION_LIMIT, val.summary()
-        else:
-            status, msg = PlanStatus.INFEASIBLE, val.summary()
-        if failed and status != PlanStatus.SOLVED:
-            msg = f"failed stages: {', '.join(failed)}; " + msg
-        return self._result(
-            status, X, msg, validation=val.as_dict(), cost=float(np.sum(np.diff(X, axis=0) ** 2)),
-            min_clearance=float(val.min_clearance), iterations=self.n_iter,
-            end_handling={**problem.end_handling.as_dict(), "goal_set": self.goal_set}, **end_kw,
-        )
+            return PlanStatus.SOLVED, ""
+        if interrupt.stop_requested():  # Ctrl-C during the final solve: no refinement
+            return PlanStatus.INTERRUPTED, "interrupted before the refinement; " + val.summary()
+        if timed_out or self.elapsed() > self.s.time_limit:
+            return PlanStatus.TIME_LIMIT, val.summary()
+        if last.status == SqpStatus.QP_FAILURE.value:
+            return PlanStatus.SOLVER_ERROR, val.summary()
+        if final_ok:
+            return PlanStatus.APPROXIMATE, val.summary()
+        if last.status == SqpStatus.ITERATION_LIMIT.value:
+            return PlanStatus.ITERATION_LIMIT, val.summary()
+        return PlanStatus.INFEASIBLE, val.summary()
 
     def _interrupted(self, X, robot, problem, end_kw) -> Result:
         """Ctrl-C (`ccdrake.interrupt`): the path so far, with status INTERRUPTED, validated
