@@ -329,6 +329,16 @@ def test_numpy_forward_kinematics_matches_the_robot_model():
             )
 
 
+def test_forward_kinematics_at_zero_matches_the_published_geometry():
+    """At q = 0 the Panda stands straight: link 4 at (0.0825, 0, 0.649), the flange (link 8) at
+    (0.088, 0, 0.926) and the TCP 0.1034 m below it, z pointing down (Franka's DH table)."""
+    poses = mut.franka_link_poses(np.zeros(7), 0.04)
+    np.testing.assert_allclose(poses["panda_link4"][:3, 3], [0.0825, 0, 0.649], atol=1e-12)
+    np.testing.assert_allclose(poses["panda_link8"][:3, 3], [0.088, 0, 0.926], atol=1e-12)
+    np.testing.assert_allclose(poses["panda_hand_tcp"][:3, 3], [0.088, 0, 0.8226], atol=1e-12)
+    np.testing.assert_allclose(poses["panda_hand_tcp"][:3, 2], [0, 0, -1], atol=1e-12)
+
+
 # ------------------------------------------------------------------------------ errors
 
 

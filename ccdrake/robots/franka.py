@@ -24,8 +24,10 @@ from itertools import combinations
 from pathlib import Path
 
 import numpy as np
+from pydrake.math import RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import BodyIndex
 
 from ccdrake.errors import ProblemError
 from ccdrake.geometry.convex import ConvexObject
@@ -163,12 +165,8 @@ def _floats(text: str | None, n: int = 3) -> np.ndarray:
 
 
 def _rpy_matrix(rpy: np.ndarray) -> np.ndarray:
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    Rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    Ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    Rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    return Rz @ Ry @ Rx
+    """URDF roll-pitch-yaw (fixed axes x, y, z) as a rotation matrix, by Drake's convention."""
+    return RollPitchYaw(np.asarray(rpy, dtype=float)).ToRotationMatrix().matrix()
 
 
 def _origin(elem) -> np.ndarray:
@@ -190,15 +188,22 @@ def _check_opening(finger_opening: float) -> float:
     return w
 
 
-def panda_urdf(finger_opening: float = 0.04) -> str:
-    """URDF text of the Panda with absolute mesh paths and fingers fixed at ``finger_opening``."""
+def panda_urdf(finger_opening: float = 0.04, *, geometry: bool = True) -> str:
+    """URDF text of the Panda with absolute mesh paths and fingers fixed at ``finger_opening``;
+    ``geometry=False`` drops visual and collision elements (kinematics only, no meshes)."""
     w = _check_opening(finger_opening)
-    mesh_dir = panda_mesh_dir()
     root = ET.fromstring(_model_text())
-    for mesh in root.iter("mesh"):
-        uri = mesh.get("filename", "")
-        if uri.startswith(MESH_PACKAGE):
-            mesh.set("filename", (mesh_dir / uri[len(MESH_PACKAGE) :]).as_uri())
+    if geometry:
+        mesh_dir = panda_mesh_dir()
+        for mesh in root.iter("mesh"):
+            uri = mesh.get("filename", "")
+            if uri.startswith(MESH_PACKAGE):
+                mesh.set("filename", (mesh_dir / uri[len(MESH_PACKAGE) :]).as_uri())
+    else:
+        for link in root.iter("link"):
+            for tag in ("visual", "collision"):
+                for child in link.findall(tag):
+                    link.remove(child)
     for joint in root.iter("joint"):
         if joint.get("name") in FINGER_JOINTS:
             axis = _floats(joint.find("axis").get("xyz"))
@@ -237,6 +242,36 @@ def _link_points(root, mesh_dir: Path) -> dict[str, np.ndarray]:
             pts.append(local @ X[:3, :3].T + X[:3, 3])
         if pts:
             out[link.get("name")] = np.vstack(pts)
+    return out
+
+
+@lru_cache(maxsize=8)
+def _kinematics(finger_opening: float):
+    """A geometry-free Panda plant (fingers fixed at the opening) and a context for it."""
+    plant = MultibodyPlant(0.0)
+    _loader(panda_urdf(finger_opening, geometry=False))(plant)
+    plant.Finalize()
+    return plant, plant.CreateDefaultContext()
+
+
+def link_poses(q, finger_opening: float = 0.04) -> dict[str, np.ndarray]:
+    """Forward kinematics from the model file: link name -> (4, 4) X_BL (B = panda_link0).
+
+    q : (7,) arm joint angles, rad. finger_opening : each finger's joint position, m. The MoveIt
+    loader uses it to place world-frame attached objects; the plant is built once per opening.
+    """
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if q.shape != (7,):
+        raise ProblemError(f"Franka forward kinematics needs 7 joint angles; got shape {q.shape}")
+    plant, context = _kinematics(_check_opening(finger_opening))
+    plant.SetPositions(context, q)
+    base = plant.GetFrameByName("panda_link0")
+    out = {}
+    for i in range(plant.num_bodies()):
+        body = plant.get_body(BodyIndex(i))
+        if body.name().startswith("panda_"):
+            X = plant.CalcRelativeTransform(context, base, body.body_frame())
+            out[body.name()] = X.GetAsMatrix4()
     return out
 
 
@@ -306,4 +341,5 @@ def build_franka(
     )
 
 
-__all__ = ["ARM_JOINTS", "BODIES", "NEVER_COLLIDE", "build_franka", "panda_mesh_dir", "panda_urdf"]
+__all__ = ["ARM_JOINTS", "BODIES", "NEVER_COLLIDE", "build_franka", "link_poses", "panda_mesh_dir",
+           "panda_urdf"]

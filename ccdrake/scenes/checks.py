@@ -7,7 +7,6 @@ problem, and whether its ends are valid is an outcome the planner reports as a s
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import logging
 import math
 from typing import Any
@@ -21,24 +20,6 @@ from ccdrake.scenes.model import Scene
 logger = logging.getLogger(__name__)
 
 __all__ = ["check_scene_states", "state_problems"]
-
-
-def _optional(module: str, attr: str):
-    """``module.attr`` if that module exists and defines it, else None (logged once per call).
-
-    Only a missing ccdrake module is tolerated; an ImportError inside it propagates.
-    """
-    try:
-        mod = importlib.import_module(module)
-    except ModuleNotFoundError as exc:
-        if exc.name and (exc.name == module or module.startswith(exc.name + ".")):
-            logger.debug("%s is not available; skipping the checks that need it", module)
-            return None
-        raise
-    fn = getattr(mod, attr, None)
-    if fn is None:
-        logger.debug("%s has no %s; skipping the checks that need it", module, attr)
-    return fn
 
 
 def _describe(report: Any) -> tuple[bool, str]:
@@ -74,44 +55,34 @@ def _describe(report: Any) -> tuple[bool, str]:
 def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
     """What is wrong with the scene's start and goal: joint limits, then collisions.
 
-    Returns one message per problem (empty when both are valid or when the robot model and
-    validator are not installed yet). A PoseGoal has no configuration to check.
+    Returns one message per problem (empty when both are valid). A PoseGoal has no
+    configuration to check.
     """
+    from ccdrake.robots import build_robot  # lazily: pydrake
+    from ccdrake.validation import check_state
+
     problems: list[str] = []
     states = [("start", scene.start)]
     if not scene.free_goal:
         states.append(("goal", scene.goal))
-    build_robot = _optional("ccdrake.robots", "build_robot")
-    if build_robot is not None:
-        # Limits do not depend on the attached object; leaving it out skips its decomposition.
-        robot = build_robot(dataclasses.replace(scene, attached=None))
-        lower = np.asarray(robot.lower, dtype=float).reshape(-1)
-        upper = np.asarray(robot.upper, dtype=float).reshape(-1)
-        if lower.shape == upper.shape == (scene.n_dof,):
-            for label, q in states:
-                bad = np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9))
-                for j in bad:
-                    problems.append(
-                        f"key '{label}': joint {j + 1} = {q[j]:.6g} is outside its limits "
-                        f"[{lower[j]:.6g}, {upper[j]:.6g}]"
-                    )
-        else:
-            logger.warning(
-                "robot model limits have shape %s/%s, expected (%d,); limits not checked",
-                lower.shape,
-                upper.shape,
-                scene.n_dof,
+    # Limits do not depend on the attached object; leaving it out skips its decomposition.
+    robot = build_robot(dataclasses.replace(scene, attached=None))
+    lower = np.asarray(robot.lower, dtype=float).reshape(-1)
+    upper = np.asarray(robot.upper, dtype=float).reshape(-1)
+    for label, q in states:
+        for j in np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9)):
+            problems.append(
+                f"key '{label}': joint {j + 1} = {q[j]:.6g} is outside its limits "
+                f"[{lower[j]:.6g}, {upper[j]:.6g}]"
             )
     if collisions:
-        check_state = _optional("ccdrake.validation", "check_state")
-        if check_state is not None:
-            for label, q in states:
-                ok, text = _describe(check_state(scene, q))
-                if not ok:
-                    problems.append(
-                        f"key '{label}': the configuration {_show(q.tolist())} is in collision: "
-                        f"{text}"
-                    )
+        for label, q in states:
+            ok, text = _describe(check_state(scene, q))
+            if not ok:
+                problems.append(
+                    f"key '{label}': the configuration {_show(q.tolist())} is in collision: "
+                    f"{text}"
+                )
     return problems
 
 

@@ -63,7 +63,6 @@ from ccdrake.scenes.yaml_io import (
     make_pose,
     quaternion_to_matrix,
     read_yaml,
-    rpy_to_matrix,
     unit_quaternion,
 )
 
@@ -81,48 +80,12 @@ MESH_CACHE = "moveit_meshes"
 _PRIMITIVE_CODES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}
 ENV_MBM_DIR = "CCDRAKE_MBM_DIR"
 
-# Franka Panda kinematic chain: (parent, child, xyz, rpy, joint) with joint the index into the
-# configuration (0..6), "finger+" / "finger-" (prismatic along +/-y) or None (fixed). Values are
-# the joint origins of the Franka description (franka_ros / example-robot-data panda.urdf).
-_FRANKA_CHAIN = (
-    ("panda_link0", "panda_link1", (0, 0, 0.333), (0, 0, 0), 0),
-    ("panda_link1", "panda_link2", (0, 0, 0), (-math.pi / 2, 0, 0), 1),
-    ("panda_link2", "panda_link3", (0, -0.316, 0), (math.pi / 2, 0, 0), 2),
-    ("panda_link3", "panda_link4", (0.0825, 0, 0), (math.pi / 2, 0, 0), 3),
-    ("panda_link4", "panda_link5", (-0.0825, 0.384, 0), (-math.pi / 2, 0, 0), 4),
-    ("panda_link5", "panda_link6", (0, 0, 0), (math.pi / 2, 0, 0), 5),
-    ("panda_link6", "panda_link7", (0.088, 0, 0), (math.pi / 2, 0, 0), 6),
-    ("panda_link7", "panda_link8", (0, 0, 0.107), (0, 0, 0), None),
-    ("panda_link8", "panda_hand", (0, 0, 0), (0, 0, -math.pi / 4), None),
-    ("panda_hand", "panda_hand_tcp", (0, 0, 0.1034), (0, 0, 0), None),
-    ("panda_hand", "panda_leftfinger", (0, 0, 0.0584), (0, 0, 0), "finger+"),
-    ("panda_hand", "panda_rightfinger", (0, 0, 0.0584), (0, 0, 0), "finger-"),
-)
-
-
 def franka_link_poses(q: np.ndarray, finger_opening: float = 0.04) -> dict[str, np.ndarray]:
-    """Forward kinematics of the Franka Panda: link name -> (4, 4) X_BL (B = panda_link0).
+    """Forward kinematics of the Franka Panda: link name -> (4, 4) X_BL (B = panda_link0),
+    from the project's model file through a MultibodyPlant (`ccdrake.robots.franka.link_poses`)."""
+    from ccdrake.robots.franka import link_poses
 
-    q : (7,) arm joint angles, rad. finger_opening : each finger's joint position, m.
-    Pure numpy, so the MoveIt loader needs no robot model for world-frame attached objects.
-    """
-    q = np.asarray(q, dtype=float).reshape(-1)
-    if q.shape != (7,):
-        raise ProblemError(f"Franka forward kinematics needs 7 joint angles; got shape {q.shape}")
-    poses = {"panda_link0": np.eye(4)}
-    for parent, child, xyz, rpy, joint in _FRANKA_CHAIN:
-        X = poses[parent] @ make_pose(
-            rpy_to_matrix(np.asarray(rpy, dtype=float)), np.asarray(xyz, dtype=float)
-        )
-        if isinstance(joint, int):
-            c, s = math.cos(q[joint]), math.sin(q[joint])
-            X = X @ make_pose(np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]), np.zeros(3))
-        elif joint == "finger+":
-            X = X @ make_pose(np.eye(3), np.array([0, finger_opening, 0]))
-        elif joint == "finger-":
-            X = X @ make_pose(np.eye(3), np.array([0, -finger_opening, 0]))
-        poses[child] = X
-    return poses
+    return link_poses(q, finger_opening)
 
 
 # --------------------------------------------------------------------------------------------

@@ -5,8 +5,8 @@ dotted path such as ``obstacles[2].pose.quaternion``) and the offending value, s
 the file without reading code.
 
 Parsing needs only numpy and PyYAML. The two checks that need the robot (joint limits, start and
-goal in collision) live in :func:`state_problems`; they import ``ccdrake.robots`` and
-``ccdrake.validation`` (and so pydrake) lazily, and are skipped when those modules do not exist yet.
+goal in collision) live in `ccdrake.scenes.checks`; they import ``ccdrake.robots`` and
+``ccdrake.validation`` (and so pydrake) lazily.
 """
 
 from __future__ import annotations
