@@ -433,7 +433,34 @@ def from_moveit(
     if group not in (None, "", "panda_arm", "panda_manipulator"):
         raise _fail(rctx, "group_name", "expected the panda_arm group", group)
 
-    # --- start state: the scene's robot state, overridden by the request's start state
+    robot_state, start_msg, start, finger = _start_state(sctx, rctx, scene_msg, request)
+    X_WB = _base_pose(sctx, scene_msg)
+    # World-like frames; panda_link0 is handled as a link (X_BB = I).
+    frames_base = dict(_fixed_frames(sctx, scene_msg))
+    link_poses = franka_link_poses(start, finger)
+    obstacles, seen = _world_obstacles(sctx, scene_msg, frames_base, X_WB, link_poses, cache)
+    attached = _attached_object(sctx, rctx, robot_state, start_msg, seen, frames_base, X_WB,
+                                link_poses, cache)
+    goal = _goal(rctx, request, frames_base, X_WB, link_poses)
+    scene = Scene(
+        robot="franka",
+        start=start,
+        goal=goal,
+        obstacles=tuple(obstacles),
+        attached=attached,
+        safe_distance=safe_distance,
+        finger_opening=finger,
+        name=name if name is not None else f"{scene_path.parent.name}/{scene_path.stem}",
+        source=str(scene_path.resolve()),
+    )
+    if check_states:
+        check_scene_states(scene)
+    return scene
+
+
+def _start_state(sctx: str, rctx: str, scene_msg, request):
+    """(robot_state, start_state messages, arm start (7,), finger opening) from the scene's
+    robot state, overridden joint by joint by the request's start state."""
     robot_state = _mapping(sctx, "robot_state", scene_msg.get("robot_state"))
     joints = _joint_state(sctx, "robot_state.joint_state", robot_state.get("joint_state"))
     start_msg = _mapping(rctx, "start_state", request.get("start_state"))
@@ -445,31 +472,20 @@ def from_moveit(
     finger = joints.get("panda_finger_joint1", joints.get("panda_finger_joint2", FRANKA_FINGER_MAX))
     if not 0.0 <= finger <= FRANKA_FINGER_MAX:
         clamped = min(max(finger, 0.0), FRANKA_FINGER_MAX)
-        logger.info(
-            "%s: finger joint %.4g m outside [0, %.2g]; clamped to %.4g "
-            "(as MoveIt's enforceBounds)",
-            rctx,
-            finger,
-            FRANKA_FINGER_MAX,
-            clamped,
-        )
+        logger.info("%s: finger joint %.4g m outside [0, %.2g]; clamped to %.4g "
+                    "(as MoveIt's enforceBounds)", rctx, finger, FRANKA_FINGER_MAX, clamped)
         finger = clamped
+    return robot_state, start_msg, start, finger
 
-    X_WB = _base_pose(sctx, scene_msg)
-    frames = _fixed_frames(sctx, scene_msg)
-    link_poses = franka_link_poses(start, finger)
-    frames_base = dict(frames)  # world-like frames; panda_link0 is handled as a link (X_BB = I)
 
-    # --- world obstacles
+def _world_obstacles(sctx: str, scene_msg, frames_base, X_WB, link_poses, cache):
+    """The world's collision objects as Obstacles in the base frame (one per primitive or
+    mesh, ids ``oid/k`` when an object has several), and a map id -> key for duplicates."""
     world = _mapping(sctx, "world", scene_msg.get("world"))
     octo = _mapping(sctx, "world.octomap", world.get("octomap"))
     if _mapping(sctx, "world.octomap.octomap", octo.get("octomap")).get("data"):
-        raise _fail(
-            sctx,
-            "world.octomap",
-            "octomaps are not supported; convert them to boxes or meshes",
-            "<octomap data>",
-        )
+        raise _fail(sctx, "world.octomap",
+                    "octomaps are not supported; convert them to boxes or meshes", "<octomap data>")
     obstacles: list[Obstacle] = []
     seen: dict[str, str] = {}
     for i, obj in enumerate(_list(sctx, "world.collision_objects", world.get("collision_objects"))):
@@ -486,24 +502,22 @@ def from_moveit(
                 raise _fail(sctx, f"{key}.id", f"duplicate object id (also {seen[pid]})", oid)
             seen[pid] = key
             obstacles.append(_built(sctx, key, Obstacle, id=pid, shape=shape, pose=X_BF @ X_FS))
+    return obstacles, seen
 
-    # --- attached object (scene robot_state, then the request's start state, which wins by id)
-    entries: dict[str, tuple[str, int, Any]] = {}
-    for ctx, root_key, state in (
-        (sctx, "robot_state", robot_state),
-        (rctx, "start_state", start_msg),
-    ):
-        for i, aco in enumerate(
-            _list(
-                ctx,
-                f"{root_key}.attached_collision_objects",
-                state.get("attached_collision_objects"),
-            )
-        ):
-            obj = _get(
-                ctx, f"{root_key}.attached_collision_objects[{i}]", aco, "object", required=True
-            )
+
+def _attached_object(sctx: str, rctx: str, robot_state, start_msg, seen, frames_base, X_WB,
+                     link_poses, cache):
+    """The one attached object (the scene's robot state, then the request's start state,
+    which wins by id), or None; its id must not also be a world object's."""
+    entries: dict[str, tuple] = {}
+    for ctx, root_key, state in ((sctx, "robot_state", robot_state),
+                                 (rctx, "start_state", start_msg)):
+        acos = _list(ctx, f"{root_key}.attached_collision_objects",
+                     state.get("attached_collision_objects"))
+        for i, aco in enumerate(acos):
             okey = f"{root_key}.attached_collision_objects[{i}].object"
+            obj = _get(ctx, f"{root_key}.attached_collision_objects[{i}]", aco, "object",
+                       required=True)
             aid = _object_id(ctx, f"{okey}.id", _get(ctx, okey, obj, "id", required=True))
             entries[aid] = (ctx, root_key, i, aco)
     if len(entries) > 1:
@@ -511,41 +525,14 @@ def from_moveit(
             f"{rctx}: key 'start_state.attached_collision_objects': the scene model holds one "
             f"attached object; got {sorted(entries)} (from the scene and the request)"
         )
-    attached = None
-    if entries:
-        ctx, root_key, i, aco = next(iter(entries.values()))
-        attached = _attached(
-            ctx,
-            f"{root_key}.attached_collision_objects[{i}]",
-            aco,
-            frames_base,
-            X_WB,
-            link_poses,
-            cache,
-        )
-        if attached.id in seen:
-            raise _fail(
-                ctx,
-                f"{root_key}.attached_collision_objects[{i}].object.id",
-                "also a world object id",
-                attached.id,
-            )
-
-    goal = _goal(rctx, request, frames_base, X_WB, link_poses)
-    scene = Scene(
-        robot="franka",
-        start=start,
-        goal=goal,
-        obstacles=tuple(obstacles),
-        attached=attached,
-        safe_distance=safe_distance,
-        finger_opening=finger,
-        name=name if name is not None else f"{scene_path.parent.name}/{scene_path.stem}",
-        source=str(scene_path.resolve()),
-    )
-    if check_states:
-        check_scene_states(scene)
-    return scene
+    if not entries:
+        return None
+    ctx, root_key, i, aco = next(iter(entries.values()))
+    key = f"{root_key}.attached_collision_objects[{i}]"
+    attached = _attached(ctx, key, aco, frames_base, X_WB, link_poses, cache)
+    if attached.id in seen:
+        raise _fail(ctx, f"{key}.object.id", "also a world object id", attached.id)
+    return attached
 
 
 def _built(ctx: str, key: str, cls, **kw):
