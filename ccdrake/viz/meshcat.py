@@ -256,7 +256,6 @@ def animate(
     Returns the Meshcat. The laid-out `Playback` is logged at INFO level.
     """
     from pydrake.geometry import Meshcat, MeshcatAnimation
-    from pydrake.math import RigidTransform
 
     from ccdrake.robots import build_robot
 
@@ -268,23 +267,13 @@ def animate(
         raise ProblemError(
             f"robot has {robot.n_dof} positions but the scene's {scene.robot} needs {scene.n_dof}"
         )
-    use_objects = bool(show_interpolation and stages and objects is not None)
-    if use_objects:
-        objects = list(objects)
-        bad = [i for i, o in enumerate(objects) if not isinstance(o, ConvexObject)]
-        if bad:
-            raise ProblemError(
-                f"objects must be ConvexObjects (the decomposition); item {bad[0]} is "
-                f"{type(objects[bad[0]]).__name__}"
-            )
-    elif show_interpolation and stages and objects is None:
-        log.info("no decomposition given: the continuation plays without its objects")
+    objects = _checked_objects(objects, stages, show_interpolation)
     arcs = bool(getattr(scene, "nonholonomic", False))
     pb = make_playback(
         path,
         n_dof=robot.n_dof,
         stages=stages,
-        n_objects=len(objects) if use_objects else None,
+        n_objects=len(objects) if objects is not None else None,
         duration=duration,
         show_interpolation=show_interpolation,
         settings=st,
@@ -304,94 +293,14 @@ def animate(
     ghost_paths = [
         _draw_robot(mc, geo, f"{ROOT}/ghosts/{g}", alpha=ROBOT_GHOST_ALPHA) for g in range(n_ghosts)
     ]
-    trace = None
-    if arcs:  # the final path's trace on the floor (shown with the final path)
-        from pydrake.geometry import Rgba
+    trace = _draw_trace(mc, scene, path) if arcs else None
+    use_objects = objects is not None and bool(stage_segs)
+    interp_paths = _draw_objects(mc, objects, stage_segs, shaping, st) if use_objects else {}
 
-        P = np.asarray(path, dtype=float)
-        pts = resample_arcs(P, max(2, 20 * P.shape[0]))
-        z = -0.5 * float(scene.car_size[2]) + 1e-3
-        trace = f"{ROOT}/trace"
-        mc.SetLine(trace, np.asfortranarray(np.column_stack([pts[:, :2], np.full(len(pts), z)]).T),
-                   2.0, Rgba(0.9, 0.2, 0.2, 1.0))
-    interp_paths: dict[tuple[int, int, float], str | None] = {}
-    if use_objects and stage_segs:
-        for i, obj in enumerate(objects):
-            _draw_convex(mc, f"{ROOT}/pieces/{i}", obj, FIXED_RGBA)
-            _draw_convex(mc, f"{ROOT}/pending/{i}", obj, PENDING_RGBA, wireframe=True)
-        t0 = time.perf_counter()
-        for seg in stage_segs:
-            for (parent, leaf), a in zip(seg.interpolated, seg.alphas):
-                key = (parent, leaf, round(a, 9))
-                if key in interp_paths:
-                    continue
-                mesh = interpolated_leaf_object(
-                    objects[parent],
-                    objects[leaf],
-                    min(max(a, 0.0), 1.0),
-                    shaping=shaping,
-                    n_rays=st.n_rays,
-                    tol=st.ray_tol,
-                )
-                p = None
-                if mesh is not None:
-                    p = f"{ROOT}/interp/{len(interp_paths)}"
-                    _draw_convex(mc, p, mesh, LEAF_RGBA)
-                interp_paths[key] = p
-        log.info(
-            "%d interpolated leaf objects in %.2f s", len(interp_paths), time.perf_counter() - t0
-        )
-
-    # Robot motion: every body's pose at every frame.
     anim = MeshcatAnimation(pb.fps)
-    poses = _body_poses(geo, pb.q)
-    for f in range(pb.n_frames):
-        for b, bp in enumerate(body_paths):
-            anim.SetTransform(f, bp, RigidTransform(poses[f, b]))
-    bound_pts.append(poses[:, :, :3, 3].reshape(-1, 3))
-    # Ghosts: fixed during each stage (keys at its first and last frame), hidden on the path;
-    # their last pose is repeated at the last frame so that their clips span the animation.
-    last = pb.n_frames - 1
-    for seg in stage_segs:
-        if not n_ghosts:
-            break
-        gp = _body_poses(geo, seg.ghosts)
-        end = last if seg is stage_segs[-1] else seg.first + seg.n_frames - 1
-        for g in range(n_ghosts):
-            for b, bp in enumerate(ghost_paths[g]):
-                X = RigidTransform(gp[g, b])
-                anim.SetTransform(seg.first, bp, X)
-                anim.SetTransform(end, bp, X)
-    # Visibility per segment.
-    vis = _Visibility(anim)
-    first_state: dict[str, bool] = {}
-    for seg in pb.segments:
-        on_stage = seg.kind == "stage"
-        state = {f"{ROOT}/obstacles": not (on_stage and use_objects)}
-        if trace is not None:
-            state[trace] = not on_stage
-        for g in range(n_ghosts):
-            state[f"{ROOT}/ghosts/{g}"] = on_stage
-        if use_objects and stage_segs:
-            fixed, pending = set(seg.fixed), set(seg.pending)
-            for i in range(len(objects)):
-                state[f"{ROOT}/pieces/{i}"] = on_stage and i in fixed
-                state[f"{ROOT}/pending/{i}"] = on_stage and i in pending
-            current = (
-                {(p, q, round(a, 9)) for (p, q), a in zip(seg.interpolated, seg.alphas)}
-                if on_stage
-                else set()
-            )
-            for key, p in interp_paths.items():
-                if p is not None:
-                    state[p] = key in current
-        for p, v in state.items():
-            vis.set(seg.first, p, v)
-            first_state.setdefault(p, v)
-    vis.finish(last)
-    for p, v in first_state.items():  # the still scene before playback starts
-        mc.SetProperty(p, "visible", v)
-
+    bound_pts.append(_animate_bodies(anim, geo, pb, body_paths, ghost_paths, stage_segs))
+    _animate_visibility(mc, anim, pb, objects if use_objects else None, interp_paths, trace,
+                        n_ghosts, hide_obstacles=objects is not None)
     anim.set_autoplay(True)
     if loop:
         anim.set_loop_mode(MeshcatAnimation.LoopMode.kLoopRepeat)
@@ -403,3 +312,113 @@ def animate(
     _set_camera(mc, np.vstack(bound_pts), top_down=scene.robot == "car")
     mc.SetAnimation(anim)
     return mc
+
+
+def _checked_objects(objects, stages, show_interpolation: bool):
+    """The decomposition as a list when the continuation is to be replayed with it, else None."""
+    if not (show_interpolation and stages):
+        return None
+    if objects is None:
+        log.info("no decomposition given: the continuation plays without its objects")
+        return None
+    objects = list(objects)
+    bad = [i for i, o in enumerate(objects) if not isinstance(o, ConvexObject)]
+    if bad:
+        raise ProblemError(
+            f"objects must be ConvexObjects (the decomposition); item {bad[0]} is "
+            f"{type(objects[bad[0]]).__name__}"
+        )
+    return objects
+
+
+def _draw_trace(mc, scene, path) -> str:
+    """The car's final path as a line on the floor, along its arcs; returns its Meshcat path."""
+    from pydrake.geometry import Rgba
+
+    P = np.asarray(path, dtype=float)
+    pts = resample_arcs(P, max(2, 20 * P.shape[0]))
+    z = -0.5 * float(scene.car_size[2]) + 1e-3
+    trace = f"{ROOT}/trace"
+    mc.SetLine(trace, np.asfortranarray(np.column_stack([pts[:, :2], np.full(len(pts), z)]).T),
+               2.0, Rgba(0.9, 0.2, 0.2, 1.0))
+    return trace
+
+
+def _draw_objects(mc, objects, stage_segs, shaping, st) -> dict[tuple[int, int, float], str | None]:
+    """Every convex object twice (fixed, and pending as wireframe) and every interpolated leaf
+    object the stages show (eq. 2 at their alphas); returns (parent, leaf, alpha) -> path (None
+    where the interpolated object is empty)."""
+    for i, obj in enumerate(objects):
+        _draw_convex(mc, f"{ROOT}/pieces/{i}", obj, FIXED_RGBA)
+        _draw_convex(mc, f"{ROOT}/pending/{i}", obj, PENDING_RGBA, wireframe=True)
+    t0 = time.perf_counter()
+    interp_paths: dict[tuple[int, int, float], str | None] = {}
+    for seg in stage_segs:
+        for (parent, leaf), a in zip(seg.interpolated, seg.alphas):
+            key = (parent, leaf, round(a, 9))
+            if key in interp_paths:
+                continue
+            mesh = interpolated_leaf_object(objects[parent], objects[leaf], min(max(a, 0.0), 1.0),
+                                            shaping=shaping, n_rays=st.n_rays, tol=st.ray_tol)
+            p = None
+            if mesh is not None:
+                p = f"{ROOT}/interp/{len(interp_paths)}"
+                _draw_convex(mc, p, mesh, LEAF_RGBA)
+            interp_paths[key] = p
+    log.info("%d interpolated leaf objects in %.2f s", len(interp_paths), time.perf_counter() - t0)
+    return interp_paths
+
+
+def _animate_bodies(anim, geo, pb, body_paths, ghost_paths, stage_segs) -> np.ndarray:
+    """Every body's pose at every frame, and the ghosts of each stage; returns the body
+    origins (for the camera)."""
+    from pydrake.math import RigidTransform
+
+    poses = _body_poses(geo, pb.q)
+    for f in range(pb.n_frames):
+        for b, bp in enumerate(body_paths):
+            anim.SetTransform(f, bp, RigidTransform(poses[f, b]))
+    # Ghosts: fixed during each stage (keys at its first and last frame), hidden on the path;
+    # their last pose is repeated at the last frame so that their clips span the animation.
+    last = pb.n_frames - 1
+    for seg in stage_segs if ghost_paths else ():
+        gp = _body_poses(geo, seg.ghosts)
+        end = last if seg is stage_segs[-1] else seg.first + seg.n_frames - 1
+        for g, paths in enumerate(ghost_paths):
+            for b, bp in enumerate(paths):
+                X = RigidTransform(gp[g, b])
+                anim.SetTransform(seg.first, bp, X)
+                anim.SetTransform(end, bp, X)
+    return poses[:, :, :3, 3].reshape(-1, 3)
+
+
+def _animate_visibility(mc, anim, pb, objects, interp_paths, trace, n_ghosts,
+                        hide_obstacles: bool) -> None:
+    """What is visible in each segment: during a stage its fixed, pending and interpolated
+    objects and the ghosts (the obstacles hidden when objects replace them); on the final path
+    the obstacles and the trace. The first segment's state is also the still scene."""
+    vis = _Visibility(anim)
+    first_state: dict[str, bool] = {}
+    for seg in pb.segments:
+        on_stage = seg.kind == "stage"
+        state = {f"{ROOT}/obstacles": not (on_stage and hide_obstacles)}
+        if trace is not None:
+            state[trace] = not on_stage
+        for g in range(n_ghosts):
+            state[f"{ROOT}/ghosts/{g}"] = on_stage
+        if objects is not None:
+            fixed, pending = set(seg.fixed), set(seg.pending)
+            for i in range(len(objects)):
+                state[f"{ROOT}/pieces/{i}"] = on_stage and i in fixed
+                state[f"{ROOT}/pending/{i}"] = on_stage and i in pending
+            current = ({(p, q, round(a, 9)) for (p, q), a in zip(seg.interpolated, seg.alphas)}
+                       if on_stage else set())
+            for key, p in interp_paths.items():
+                if p is not None:
+                    state[p] = key in current
+        for p, v in state.items():
+            vis.set(seg.first, p, v)
+            first_state.setdefault(p, v)
+    vis.finish(pb.n_frames - 1)
+    for p, v in first_state.items():  # the still scene before playback starts
+        mc.SetProperty(p, "visible", v)
