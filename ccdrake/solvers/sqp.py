@@ -562,6 +562,42 @@ def _mapped_duals(duals, keys: np.ndarray, lin: _Linearization) -> np.ndarray | 
     return y
 
 
+def _checked_start(model: NlpModel, x0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(lower, upper, x0) as flat float arrays; ProblemError on a wrong size or non-finite x0."""
+    n = int(model.n)
+    lower = np.asarray(model.lower, dtype=np.float64).reshape(-1)
+    upper = np.asarray(model.upper, dtype=np.float64).reshape(-1)
+    x0 = np.asarray(x0, dtype=np.float64).reshape(-1)
+    if lower.size != n or upper.size != n:
+        raise ProblemError(f"NlpModel.lower/upper must have .size = {n}; "
+                           f"got {lower.size} and {upper.size}")
+    if x0.size != n or not np.all(np.isfinite(x0)):
+        raise ProblemError(f"x0 must be finite with .size = {n}. Got .size = {x0.size} "
+                           f"(finite: {bool(np.all(np.isfinite(x0)))}) instead.")
+    return lower, upper, x0
+
+
+def _end_of_inner_loop(inner_end: str, violation: float, mu: float, r: float, s: SQPSettings):
+    """What an ended inner loop (fixed mu) means: (status or None, message, mu, r, event).
+
+    Feasible: done (CONVERGED, or TRUST_REGION_COLLAPSED). Infeasible at the largest penalty,
+    or collapsed while steering: stop, since with steering mu already grows whenever the model
+    prefers violation, so a collapse means the model itself is wrong (a kink, a new contact) and
+    a larger mu only repeats it. Otherwise: grow mu, reset the radius, go on.
+    """
+    collapsed = inner_end == "collapsed"
+    if violation <= s.constraint_tol:
+        status = SqpStatus.TRUST_REGION_COLLAPSED if collapsed else SqpStatus.CONVERGED
+        return status, f"feasible, inner loop ended: {inner_end}", mu, r, inner_end
+    if mu >= s.max_penalty or (collapsed and s.steer_penalty):
+        status = SqpStatus.TRUST_REGION_COLLAPSED if collapsed else SqpStatus.INFEASIBLE
+        message = (f"violation {violation:.3e} > {s.constraint_tol:g} at the "
+                   f"largest penalty {mu:g} (inner loop ended: {inner_end})")
+        return status, message, mu, r, inner_end
+    return (None, "", min(mu * s.penalty_growth, s.max_penalty), max(r, s.trust_radius),
+            inner_end + "+penalty")
+
+
 class Sqp:
     """The SQP of the module docstring; keeps its QP backend (and its ADMM workspace) across
     solves. ``Sqp(settings).solve(model, x0)`` -> `SqpResult`."""
@@ -592,16 +628,7 @@ class Sqp:
         s = settings or self.settings
         t_start = time.perf_counter()
         log = logger.info if s.verbose else logger.debug
-        n = int(model.n)
-        lower = np.asarray(model.lower, dtype=np.float64).reshape(-1)
-        upper = np.asarray(model.upper, dtype=np.float64).reshape(-1)
-        x0 = np.asarray(x0, dtype=np.float64).reshape(-1)
-        if lower.size != n or upper.size != n:
-            raise ProblemError(f"NlpModel.lower/upper must have .size = {n}; "
-                               f"got {lower.size} and {upper.size}")
-        if x0.size != n or not np.all(np.isfinite(x0)):
-            raise ProblemError(f"x0 must be finite with .size = {n}. Got .size = {x0.size} "
-                               f"(finite: {bool(np.all(np.isfinite(x0)))}) instead.")
+        lower, upper, x0 = _checked_start(model, x0)
         timings = {"qp": 0.0, "build": 0.0, "cost": 0.0, "constraints": 0.0, "total": 0.0}
         crossed = np.flatnonzero(lower > upper)
         x = np.clip(x0, lower, upper) if crossed.size == 0 else x0.copy()
@@ -715,23 +742,8 @@ class Sqp:
                         inner_end = "collapsed"
             entry.update(merit=pt.f + mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max)
             if inner_end:
-                entry["event"] = inner_end
-                if pt.viol_max <= s.constraint_tol:
-                    status = (SqpStatus.TRUST_REGION_COLLAPSED if inner_end == "collapsed"
-                              else SqpStatus.CONVERGED)
-                    message = f"feasible, inner loop ended: {inner_end}"
-                elif mu >= s.max_penalty or (inner_end == "collapsed" and s.steer_penalty):
-                    # With steering, mu already grows whenever the model prefers violation; a
-                    # collapse then means the model itself is wrong (a kink, a new contact), and a
-                    # larger mu only repeats the collapse: stop.
-                    status = (SqpStatus.TRUST_REGION_COLLAPSED if inner_end == "collapsed"
-                              else SqpStatus.INFEASIBLE)
-                    message = (f"violation {pt.viol_max:.3e} > {s.constraint_tol:g} at the "
-                               f"largest penalty {mu:g} (inner loop ended: {inner_end})")
-                else:
-                    mu = min(mu * s.penalty_growth, s.max_penalty)
-                    r = max(r, s.trust_radius)
-                    entry["event"] = inner_end + "+penalty"
+                status, message, mu, r, entry["event"] = _end_of_inner_loop(
+                    inner_end, pt.viol_max, mu, r, s)
             history.append(entry)
             log("sqp %3d: merit %.6e cost %.6e viol %.2e step %.2e r %.2e mu %.0e ratio %.3f "
                 "qp %s/%d %s", k, entry["merit"], entry["cost"], entry["violation"], step,
