@@ -225,6 +225,14 @@ class ADMMSettings:
 # --------------------------------------------------------------------------------------------
 
 
+class _Buffers:
+    """Preallocated work vectors of one ADMM solve (m rows, n variables)."""
+
+    def __init__(self, n: int, m: int) -> None:
+        self.w, self.zt, self.zr, self.tm = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+        self.rhs, self.tn, self.xt = np.empty(n), np.empty(n), np.empty(n)
+
+
 class AdmmWorkspace:
     """Set up once, then `solve` repeatedly (OSQP's lifecycle).
 
@@ -487,12 +495,10 @@ class AdmmWorkspace:
         n, m = self.problem.n, self.problem.m
         x, z, y = self.x.copy(), self.z.copy(), self.y.copy()
         x_prev, y_prev = np.empty(n), np.empty(m)
-        w, zt, zr, tm = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
-        rhs, tn = np.empty(n), np.empty(n)
-        xt = np.empty(n)
-        sigma, alpha, beta = s.sigma, s.alpha, 1.0 - s.alpha
+        bufs = _Buffers(n, m)
+        w, zt, zr, rhs, xt = bufs.w, bufs.zt, bufs.zr, bufs.rhs, bufs.xt
+        sigma, alpha = s.sigma, s.alpha
         q, lo, hi = self.q, self.l, self.u
-        amv, atmv = self._Amv, self._ATmv
         dense = self._kkt.kind == "dense"
         status = QPStatus.MAX_ITER
         prim_cert = dual_cert = None
@@ -529,30 +535,7 @@ class AdmmWorkspace:
                 if k == nxt:
                     x_prev[:] = x
                     y_prev[:] = y
-                kkt = self._kkt
-                # x-update: (P + sigma I + A'RA) xt = sigma x - q + A'(R z - y).
-                np.multiply(rho_v, z, out=w)
-                w -= y
-                atmv(w, rhs)
-                np.multiply(x, sigma, out=tn)
-                rhs += tn
-                rhs -= q
-                xt = kkt.solve(rhs)
-                amv(xt, zt)
-                # Relaxation.
-                x *= beta
-                xt *= alpha
-                x += xt
-                np.multiply(z, beta, out=zr)
-                zt *= alpha
-                zr += zt
-                # z-update (projection) and dual update.
-                np.multiply(y, inv_rho, out=z)
-                z += zr
-                np.clip(z, lo, hi, out=z)
-                np.subtract(zr, z, out=tm)
-                tm *= rho_v
-                y += tm
+                self._numpy_step(x, z, y, rho_v, inv_rho, bufs)
                 if k < nxt:
                     continue
             adapt = s.adaptive_rho and k % s.adaptive_rho_interval == 0
@@ -573,22 +556,10 @@ class AdmmWorkspace:
                             status = QPStatus.SOLVED
                             break
                     last_key = guess[2]
-                sc = self.scale
-                maybe_p, maybe_d = infeasibility_hints(
-                    x, x_prev, y, y_prev, sc.E, sc.D, self._u_fin, self._l_fin, self.problem.q,
-                    s.eps_prim_inf, s.eps_dual_inf)
-                if maybe_p:
-                    np.subtract(y, y_prev, out=tm)
-                    prim_cert = self.is_primal_infeasible(tm)
-                    if prim_cert is not None:
-                        status = QPStatus.PRIMAL_INFEASIBLE
-                        break
-                if maybe_d:
-                    np.subtract(x, x_prev, out=tn)
-                    dual_cert = self.is_dual_infeasible(tn)
-                    if dual_cert is not None:
-                        status = QPStatus.DUAL_INFEASIBLE
-                        break
+                infeasible, prim_cert, dual_cert = self._infeasibility(x, x_prev, y, y_prev)
+                if infeasible is not None:
+                    status = infeasible
+                    break
             if adapt and self.adapt_rho(norms):
                 rho_updates += 1
         if status is QPStatus.MAX_ITER and r_prim <= 10 * eps_p and r_dual <= 10 * eps_d:
@@ -600,6 +571,52 @@ class AdmmWorkspace:
                 status = QPStatus.SOLVED
         return self._result(status, k, r_prim, r_dual, prim_cert, dual_cert, rho_updates, t0,
                             polished)
+
+    def _numpy_step(self, x, z, y, rho_v, inv_rho, b: "_Buffers") -> None:
+        """One ADMM iteration in numpy, in place (the reference for the compiled chunks)."""
+        s = self.settings
+        alpha, beta = s.alpha, 1.0 - s.alpha
+        # x-update: (P + sigma I + A'RA) xt = sigma x - q + A'(R z - y).
+        np.multiply(rho_v, z, out=b.w)
+        b.w -= y
+        self._ATmv(b.w, b.rhs)
+        np.multiply(x, s.sigma, out=b.tn)
+        b.rhs += b.tn
+        b.rhs -= self.q
+        xt = self._kkt.solve(b.rhs)
+        self._Amv(xt, b.zt)
+        # Relaxation.
+        x *= beta
+        xt *= alpha
+        x += xt
+        np.multiply(z, beta, out=b.zr)
+        b.zt *= alpha
+        b.zr += b.zt
+        # z-update (projection) and dual update.
+        np.multiply(y, inv_rho, out=z)
+        z += b.zr
+        np.clip(z, self.l, self.u, out=z)
+        np.subtract(b.zr, z, out=b.tm)
+        b.tm *= rho_v
+        y += b.tm
+
+    def _infeasibility(self, x, x_prev, y, y_prev):
+        """(PRIMAL_/DUAL_INFEASIBLE or None, primal certificate, dual certificate) from the
+        iterate differences since the last check (OSQP's tests; cheap hints first)."""
+        s, sc = self.settings, self.scale
+        maybe_p, maybe_d = infeasibility_hints(
+            x, x_prev, y, y_prev, sc.E, sc.D, self._u_fin, self._l_fin, self.problem.q,
+            s.eps_prim_inf, s.eps_dual_inf)
+        prim_cert = dual_cert = None
+        if maybe_p:
+            prim_cert = self.is_primal_infeasible(y - y_prev)
+            if prim_cert is not None:
+                return QPStatus.PRIMAL_INFEASIBLE, prim_cert, None
+        if maybe_d:
+            dual_cert = self.is_dual_infeasible(x - x_prev)
+            if dual_cert is not None:
+                return QPStatus.DUAL_INFEASIBLE, None, dual_cert
+        return None, prim_cert, dual_cert
 
     def _active_guess(self, z: np.ndarray, y: np.ndarray):
         """Rows guessed active at their lower / upper bound from the scaled (z, y), as OSQP's
