@@ -682,6 +682,43 @@ class Validator:
                               int(min(np.floor(u[k]), denom - 1)), (self._limit_names[j],),
                               float(exc[k, j]), Q[k].copy())
                 )
+        clear, self_clear, first_bad, bad_checks = self._contacts(Q, u, poses, denom, T, st)
+        n_viol += len(bad_checks)
+        if first_bad is not None:
+            violations.append(first_bad)
+        first = min(violations, key=lambda v: v.path_fraction) if violations else None
+        certified = first is None and min(clear, self_clear) > st.step / 2
+        ends = self.check_ends(P, st) if check_ends else None
+        if ends is not None and not ends.ok:
+            if first is None:  # physical violations first; else the end that is missed
+                first = (Violation("start", 0.0, 0, ("start",), ends.start_error, P[0].copy())
+                         if not ends.start_ok else
+                         Violation("goal", 1.0, max(T - 2, 0), ("goal",), ends.goal_error,
+                                   P[-1].copy()))
+        # Goal regions (issue 8): `check_ends` decides; the full check is reported as ``goal``.
+        goal = self.goal_end_check(P[-1]) if check_ends else None
+        return Validation(
+            valid=first is None,
+            min_clearance=float(clear),
+            min_self_clearance=float(self_clear),
+            n_checks=int(Q.shape[0]),
+            n_violations=int(n_viol),
+            first_violation=first,
+            certified=bool(certified),
+            elapsed=time.perf_counter() - t0,
+            n_waypoints=T,
+            step=st.step,
+            max_distance=st.max_distance,
+            ends=ends,
+            max_slip=max_slip,
+            max_curvature_ratio=max_ratio,
+            goal=None if goal is None else goal.as_dict(),
+        )
+
+    def _contacts(self, Q, u, poses, denom: int, T: int, st: ValidationSettings):
+        """Every dense sample against the original geometry (SceneGraph distances, then probe
+        points inside non-convex solids): (clearance, self-clearance, the earliest violation or
+        None, the indices of the bad samples)."""
         clear, self_clear = st.max_distance, st.max_distance
         first_bad: Violation | None = None
         bad_checks: set[int] = set()
@@ -719,37 +756,7 @@ class Validator:
             )
             if first_bad is None or v.path_fraction < first_bad.path_fraction:
                 first_bad = v
-        n_viol += len(bad_checks)
-        if first_bad is not None:
-            violations.append(first_bad)
-        first = min(violations, key=lambda v: v.path_fraction) if violations else None
-        certified = first is None and min(clear, self_clear) > st.step / 2
-        ends = self.check_ends(P, st) if check_ends else None
-        if ends is not None and not ends.ok:
-            if first is None:  # physical violations first; else the end that is missed
-                first = (Violation("start", 0.0, 0, ("start",), ends.start_error, P[0].copy())
-                         if not ends.start_ok else
-                         Violation("goal", 1.0, max(T - 2, 0), ("goal",), ends.goal_error,
-                                   P[-1].copy()))
-        # Goal regions (issue 8): `check_ends` decides; the full check is reported as ``goal``.
-        goal = self.goal_end_check(P[-1]) if check_ends else None
-        return Validation(
-            valid=first is None,
-            min_clearance=float(clear),
-            min_self_clearance=float(self_clear),
-            n_checks=int(Q.shape[0]),
-            n_violations=int(n_viol),
-            first_violation=first,
-            certified=bool(certified),
-            elapsed=time.perf_counter() - t0,
-            n_waypoints=T,
-            step=st.step,
-            max_distance=st.max_distance,
-            ends=ends,
-            max_slip=max_slip,
-            max_curvature_ratio=max_ratio,
-            goal=None if goal is None else goal.as_dict(),
-        )
+        return clear, self_clear, first_bad, bad_checks
 
     def goal_end_check(self, q):
         """`ccdrake.goals.satisfied` of the scene's GoalRegion at the end configuration q; None
