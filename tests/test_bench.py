@@ -381,6 +381,17 @@ def test_report_tables_and_plots_from_synthetic_rows(tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_paper_tables_follow_the_protocol_of_each_family():
+    """Table I compares on the dish-rack scenes, Table II on their exported found goals (the
+    paper hands the found goal to the baselines), Table III on tool extraction."""
+    from ccdrake.bench.paper import tables_for
+
+    assert tables_for("dish-rack") == ["I"]
+    assert tables_for("dish_rack_export") == ["II"]
+    assert tables_for("tool-extraction-hard") == ["III"]
+    assert tables_for("box_panda") == []
+
+
 def test_report_of_an_empty_folder_is_an_error(tmp_path):
     from ccdrake.bench.report import write_report
 

@@ -38,7 +38,9 @@ TABLES = {
     },
     "II": {
         "title": "Table II: dish placing against the baselines (goal from ccdrake)",
-        "families": ("dish-rack",),
+        # The found goals exported as joint-goal MoveIt problems (`ccdrake export-moveit`, or
+        # `benchmarks/bench_dish_rack.py`, which writes the folder dish_rack_export/).
+        "families": ("dish_rack_export",),
         "timeout": 30.0,
         "rows": (
             _r("Proposed", "ccdrake", 20, 20, 3.28, 0.61, 3.28, 0.61),
