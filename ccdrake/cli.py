@@ -236,7 +236,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     check_writable(args.out, what="result file (--out)")
     if args.html:
         check_writable(args.html, what="HTML file (--html)")
-    with stop_on_sigint():  # Ctrl-C: stop at the next stage boundary, save the path so far
+    with stop_on_sigint():  # Ctrl-C: stop after the current QP, save the path so far
         scene = (_plan_scene(args) if (args.request or args.problem)
                  else load(args.scene, seed=args.seed, **parse_params(args.params)))
         kw = {"interpolation": not args.no_interpolation}

@@ -1,10 +1,10 @@
-"""Stopping a plan cleanly: a stop flag the planner reads at every stage boundary.
+"""Stopping a plan cleanly: a stop flag the planner reads after every QP and between stages.
 
 Ctrl-C should not throw a finished part of the work away. `stop_on_sigint` (installed by
 ``ccdrake plan``, or by ``plan(..., stop_on_sigint=True)``) turns the first SIGINT into a stop
-request: the planner finishes the subproblem it is solving, skips the rest, validates the path
-it has and returns it with status ``INTERRUPTED`` (the message says whether that path was
-validated and what the validator found). A second Ctrl-C raises KeyboardInterrupt as usual,
+request: the planner ends the subproblem it is solving after the current QP, skips the
+rest, validates the path it has and returns it with status ``INTERRUPTED`` (the message says
+whether that path was validated and what the validator found). A second Ctrl-C raises KeyboardInterrupt as usual,
 for when even that is too slow. Other code (a GUI, another thread, a test) may call
 `request_stop` directly.
 
@@ -27,12 +27,12 @@ __all__ = ["clear_stop", "request_stop", "stop_on_sigint", "stop_requested"]
 
 
 def request_stop() -> None:
-    """Ask the running plan to stop at its next stage boundary."""
+    """Ask the running plan to stop (after its current QP)."""
     _STOP.set()
 
 
 def stop_requested() -> bool:
-    """Whether a stop was requested (read by the planner between stages)."""
+    """Whether a stop was requested (read by the planner after every QP and between stages)."""
     return _STOP.is_set()
 
 

@@ -95,7 +95,9 @@ class PlanSettings:
         the step's arcs out of the hull (`ccdrake.collision`) [True].
     max_refinements : times the path is densified (T -> 2T - 1) and re-solved when the validator
         rejects it [1].
-    time_limit : wall-clock budget, s [120].
+    time_limit : wall-clock budget, s [120]. Checked between stages and after every QP of a
+        stage's SQP, so a plan ends within about one SQP iteration plus the validation of
+        the limit (Ctrl-C likewise).
     decomposition, collision, sqp : nested settings. The planner's SQP defaults differ from
         `SQPSettings()`: 30 QP solves, constraint_tol 1e-5 m, qp_margin 2e-5 m, and its ADMM
         stops after 500 iterations (the trust-region test judges the inexact step, which saved
@@ -215,7 +217,7 @@ def plan(scene: Scene | str | os.PathLike, settings: PlanSettings | Mapping | No
     None for the defaults; the scene's ``planner:`` block is applied on top. Returns a `Result`;
     its ``success`` is True only when `ccdrake.validate` accepts the path. ``progress``
     receives a dict after every stage (for progress displays). With ``stop_on_sigint``, Ctrl-C
-    stops the plan at the next stage boundary and returns the path so far with status
+    stops the plan after its current QP and returns the path so far with status
     INTERRUPTED (`ccdrake.interrupt`; ``request_stop()`` does the same from other code).
     """
     t_start = time.perf_counter()
@@ -539,6 +541,11 @@ class _Planner:
                 X, alpha, ok_all = X_new, a_next, False  # keep going; the final stage decides
         return X, ok_all
 
+    def _stop_now(self, info) -> bool:
+        """SQP callback after every QP: stop the solve once the time limit has passed or Ctrl-C
+        was pressed (the stage then ends STOPPED, and the planner stops at its boundary)."""
+        return self.elapsed() > self.s.time_limit or interrupt.stop_requested()
+
     def _interpolated_violated(self, problem, X) -> bool:
         """Whether any interpolated (leaf) row is violated at path X (one collision query)."""
         t = time.perf_counter()
@@ -576,7 +583,7 @@ class _Planner:
                 sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.stage_cost_rtol,
                                          max_iter=min(self.s.sqp.max_iter, self.s.stage_max_iter),
                                          stop_when_feasible=self.s.stage_stop_when_feasible)
-            res = self.sqp.solve(nlp, x, settings=sq)
+            res = self.sqp.solve(nlp, x, settings=sq, callback=self._stop_now)
             x = res.x
             viol = float(res.violation)
             it, status, cost = res.iterations, res.status.value if hasattr(res.status, "value") else str(res.status), res.cost

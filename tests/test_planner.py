@@ -158,6 +158,17 @@ def test_iteration_limit_status():
     assert r.stages[-1].violation > 0.01
 
 
+def test_time_limit_stops_the_sqp_inside_a_stage():
+    """The clock is read after every QP, not only between stages: with a budget that is gone
+    before the first QP ends, every solved stage stops after one QP and the plan says so."""
+    r = plan(load("car_gap"), {"time_limit": 1e-3, "skip_feasible": False})
+    solved = [st for st in r.stages if not st.skipped]
+    assert solved and all(st.iterations <= 1 for st in solved)
+    assert "stopped" in {st.status for st in solved}
+    assert r.status in (PlanStatus.TIME_LIMIT, PlanStatus.SOLVED)
+    assert r.success == (r.status == PlanStatus.SOLVED)
+
+
 def test_cli_plan_with_overrides(tmp_path, capsys):
     from ccdrake.cli import main, parse_overrides
 
