@@ -188,22 +188,15 @@ def _check_opening(finger_opening: float) -> float:
     return w
 
 
-def panda_urdf(finger_opening: float = 0.04, *, geometry: bool = True) -> str:
-    """URDF text of the Panda with absolute mesh paths and fingers fixed at ``finger_opening``;
-    ``geometry=False`` drops visual and collision elements (kinematics only, no meshes)."""
+def panda_urdf(finger_opening: float = 0.04) -> str:
+    """URDF text of the Panda with absolute mesh paths and fingers fixed at ``finger_opening``."""
     w = _check_opening(finger_opening)
+    mesh_dir = panda_mesh_dir()
     root = ET.fromstring(_model_text())
-    if geometry:
-        mesh_dir = panda_mesh_dir()
-        for mesh in root.iter("mesh"):
-            uri = mesh.get("filename", "")
-            if uri.startswith(MESH_PACKAGE):
-                mesh.set("filename", (mesh_dir / uri[len(MESH_PACKAGE) :]).as_uri())
-    else:
-        for link in root.iter("link"):
-            for tag in ("visual", "collision"):
-                for child in link.findall(tag):
-                    link.remove(child)
+    for mesh in root.iter("mesh"):
+        uri = mesh.get("filename", "")
+        if uri.startswith(MESH_PACKAGE):
+            mesh.set("filename", (mesh_dir / uri[len(MESH_PACKAGE) :]).as_uri())
     for joint in root.iter("joint"):
         if joint.get("name") in FINGER_JOINTS:
             axis = _floats(joint.find("axis").get("xyz"))
@@ -242,36 +235,6 @@ def _link_points(root, mesh_dir: Path) -> dict[str, np.ndarray]:
             pts.append(local @ X[:3, :3].T + X[:3, 3])
         if pts:
             out[link.get("name")] = np.vstack(pts)
-    return out
-
-
-@lru_cache(maxsize=8)
-def _kinematics(finger_opening: float):
-    """A geometry-free Panda plant (fingers fixed at the opening) and a context for it."""
-    plant = MultibodyPlant(0.0)
-    _loader(panda_urdf(finger_opening, geometry=False))(plant)
-    plant.Finalize()
-    return plant, plant.CreateDefaultContext()
-
-
-def link_poses(q, finger_opening: float = 0.04) -> dict[str, np.ndarray]:
-    """Forward kinematics from the model file: link name -> (4, 4) X_BL (B = panda_link0).
-
-    q : (7,) arm joint angles, rad. finger_opening : each finger's joint position, m. The MoveIt
-    loader uses it to place world-frame attached objects; the plant is built once per opening.
-    """
-    q = np.asarray(q, dtype=float).reshape(-1)
-    if q.shape != (7,):
-        raise ProblemError(f"Franka forward kinematics needs 7 joint angles; got shape {q.shape}")
-    plant, context = _kinematics(_check_opening(finger_opening))
-    plant.SetPositions(context, q)
-    base = plant.GetFrameByName("panda_link0")
-    out = {}
-    for i in range(plant.num_bodies()):
-        body = plant.get_body(BodyIndex(i))
-        if body.name().startswith("panda_"):
-            X = plant.CalcRelativeTransform(context, base, body.body_frame())
-            out[body.name()] = X.GetAsMatrix4()
     return out
 
 
@@ -340,6 +303,18 @@ def build_franka(
         finger_opening=w,
     )
 
+
+def link_poses(q, finger_opening: float = 0.04) -> dict[str, np.ndarray]:
+    """Forward kinematics of the arm's plant: link name -> (4, 4) X_BL (B = panda_link0, the
+    world of the plant). q : (7,) arm joint angles, rad; finger_opening : per finger, m. The
+    MoveIt loader uses it to place objects given in link frames."""
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if q.shape != (7,):
+        raise ProblemError(f"Franka forward kinematics needs 7 joint angles; got shape {q.shape}")
+    robot = build_franka(finger_opening=finger_opening)
+    plant = robot.plant
+    names = [plant.get_body(BodyIndex(i)).name() for i in range(plant.num_bodies())]
+    return {n: robot.frame_pose(q, n) for n in names if n.startswith("panda_")}
 
 __all__ = ["ARM_JOINTS", "BODIES", "NEVER_COLLIDE", "build_franka", "link_poses", "panda_mesh_dir",
            "panda_urdf"]

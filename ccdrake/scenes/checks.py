@@ -7,7 +7,6 @@ problem, and whether its ends are valid is an outcome the planner reports as a s
 from __future__ import annotations
 
 import dataclasses
-import logging
 import math
 from typing import Any
 
@@ -16,8 +15,6 @@ import numpy as np
 from ccdrake.errors import ProblemError
 from ccdrake.scenes.fields import show as _show
 from ccdrake.scenes.model import Scene
-
-logger = logging.getLogger(__name__)
 
 __all__ = ["check_scene_states", "state_problems"]
 
