@@ -95,9 +95,9 @@ class PlanSettings:
         the step's arcs out of the hull (`ccdrake.collision`) [True].
     max_refinements : times the path is densified (T -> 2T - 1) and re-solved when the validator
         rejects it [1].
-    time_limit : wall-clock budget, s [120]. Checked between stages and after every QP of a
-        stage's SQP, so a plan ends within about one SQP iteration plus the validation of
-        the limit (Ctrl-C likewise).
+    time_limit : wall-clock budget, s [120]. Read between stages and after every QP of a
+        stage's SQP, so a plan ends about one SQP iteration (plus its validation) past the
+        limit; Ctrl-C likewise.
     decomposition, collision, sqp : nested settings. The planner's SQP defaults differ from
         `SQPSettings()`: 30 QP solves, constraint_tol 1e-5 m, qp_margin 2e-5 m, and its ADMM
         stops after 500 iterations (the trust-region test judges the inexact step, which saved
@@ -365,9 +365,10 @@ class _Planner:
         if not scene.free_goal:
             self.c_goal = float(np.min(col.clearance(np.asarray(scene.goal)[None], 0.0)))
         T, self.step_limit = self._discretize(robot, col)
-        self.problem = self._problem(robot, col, T, self.c_start, self.c_goal)
+        self.robot, self.col = robot, col
+        self.problem = self._problem(T)
         self.clock.add("setup", time.perf_counter() - t)
-        self.robot, self.col, self.objects, self.seq = robot, col, objects, seq
+        self.objects, self.seq = objects, seq
         self.sqp = Sqp(s.sqp)
         self.n_iter = 0
         self.collision_time = 0.0
@@ -423,7 +424,7 @@ class _Planner:
             refinements += 1
             Xd = self._densify(X)
             t = time.perf_counter()
-            problem = self._problem(robot, self.col, Xd.shape[0], self.c_start, self.c_goal)
+            problem = self._problem(Xd.shape[0])
             self.clock.add("setup", time.perf_counter() - t)
             X, final_ok = self._stage(problem, Xd, "refine", None, 1.0, list(range(n_all)), [],
                                       force=True)
@@ -478,12 +479,13 @@ class _Planner:
             **end_kw,
         )
 
-    def _problem(self, robot, col, T, c_start, c_goal) -> PathProblem:
+    def _problem(self, T: int) -> PathProblem:
+        """The program of T waypoints on the scene's robot and collision model."""
         s = self.s
         return PathProblem(
-            self.scene, robot, col, T, self.d_hat, midpoints=s.midpoints, end_ramp=s.end_ramp,
+            self.scene, self.robot, self.col, T, self.d_hat, midpoints=s.midpoints, end_ramp=s.end_ramp,
             path_length_weight=s.path_length_weight, path_length_frame=s.path_length_frame,
-            start_clearance=c_start, goal_clearance=c_goal, step_limit=self.step_limit,
+            start_clearance=self.c_start, goal_clearance=self.c_goal, step_limit=self.step_limit,
             goal_set=self.goal_set, goal_rows=s.goal_rows,
             goal_margins=GoalMargins(position=s.goal_margin),
         )
