@@ -31,17 +31,18 @@ from ccdrake import interrupt
 from ccdrake.collision import CollisionModel, CollisionSettings
 from ccdrake.discretization import joint_levers, step_limits, waypoint_count
 from ccdrake.environment import INTERPOLATED, Environment
-from ccdrake.errors import ProblemError, SettingsError
+from ccdrake.errors import ProblemError, SettingsError, SolverNotFound
 from ccdrake.geometry.decompose import DecompositionSettings, decompose_scene
 from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping, front_alpha
 from ccdrake.goals import GoalMargins
-from ccdrake.program import PathProblem
+from ccdrake.program import PathTemplate
 from ccdrake.result import PlanStatus, Result, StageRecord
 from ccdrake.scenes.model import GoalRegion, Scene
 from ccdrake.sequence import leaf_sequence
 from ccdrake.settings import check_fields, settings_from_dict
 from ccdrake.solvers.admm import ADMMSettings
-from ccdrake.solvers.sqp import Sqp, SQPSettings, SqpStatus
+from ccdrake.solvers.drake import SqpSolver
+from ccdrake.solvers.sqp import SQPSettings, SqpStatus
 
 log = logging.getLogger(__name__)
 
@@ -77,14 +78,9 @@ class PlanSettings:
     path_length_weight : weight of the Cartesian path-length term, 1/m^2 [0].
     path_length_frame : frame of that term [panda_hand_tcp].
     skip_feasible : skip the SQP of a subproblem whose constraints already hold at the path [True].
-    stage_cost_rtol : relative merit change that ends the SQP of an intermediate subproblem
-        (V_init and interpolation stages only need a feasible, roughly refined path) [1e-2].
-    stage_max_iter : QP solves allowed to an intermediate subproblem [15].
-    stage_stop_when_feasible : an intermediate subproblem ends at its first feasible iterate:
-        the next stage only needs a feasible path to start from, and the final solve refines
-        the cost [True].
-    final_cost_rtol : the same for the final solve with every object fixed [1e-4].
-    final_max_iter : QP solves allowed to the final solve [20].
+    solver : the solver of every stage's Drake program: "sqp" (ours, `ccdrake.solvers.SqpSolver`,
+        settings ``stage_sqp`` / ``final_sqp``), or a Drake solver by name, "snopt", "ipopt" or
+        "nlopt" where the wheel has it (Drake's defaults; a cross-check, not tuned) [sqp].
     feasibility_tol : violation (m) under which a path counts as feasible for skipping [1e-5].
     goal_rows : a GoalRegion goal is imposed as hard rows on X_T (the region shrunk by
         ``goal_margin``) besides its centring cost; False leaves only the costs, and the validator
@@ -98,10 +94,16 @@ class PlanSettings:
     time_limit : wall-clock budget, s [120]. Read between stages and after every QP of a
         stage's SQP, so a plan ends about one SQP iteration (plus its validation) past the
         limit; Ctrl-C likewise.
-    decomposition, collision, sqp : nested settings. The planner's SQP defaults differ from
-        `SQPSettings()`: 30 QP solves, constraint_tol 1e-5 m, qp_margin 2e-5 m, and its ADMM
-        stops after 500 iterations (the trust-region test judges the inexact step, which saved
-        QP time at the same success rate, benchmarks/README.md).
+    decomposition, collision : nested settings.
+    stage_sqp : the SQP of the intermediate subproblems (V_init and the interpolation stages),
+        which only need a feasible, roughly refined path: 15 QP solves, cost_rtol 1e-2, and
+        ``stop_when_feasible`` (the next stage only needs a feasible start; the final solve
+        refines the cost); constraint_tol 1e-5 m, qp_margin 2e-5 m, and its ADMM stops after
+        500 iterations (the trust-region test judges the inexact step, which saved QP time at
+        the same success rate, benchmarks/README.md).
+    final_sqp : the SQP of the final solve with every object fixed (and of its refinements):
+        20 QP solves, cost_rtol 1e-4, the same tolerances and ADMM.
+        In `from_dict`, an ``sqp`` mapping sets its keys in both.
     seed : recorded with the result (the planner itself is deterministic) [0].
     """
 
@@ -124,11 +126,7 @@ class PlanSettings:
     path_length_weight: float = 0.0
     path_length_frame: str = "panda_hand_tcp"
     skip_feasible: bool = True
-    stage_cost_rtol: float = 1e-2
-    stage_max_iter: int = 15
-    stage_stop_when_feasible: bool = True
-    final_cost_rtol: float = 1e-4
-    final_max_iter: int = 20
+    solver: str = "sqp"
     feasibility_tol: float = 1e-5
     goal_rows: bool = True
     goal_margin: float = 5e-4
@@ -137,14 +135,22 @@ class PlanSettings:
     time_limit: float = 120.0
     decomposition: DecompositionSettings = field(default_factory=DecompositionSettings)
     collision: CollisionSettings = field(default_factory=CollisionSettings)
-    sqp: SQPSettings = field(default_factory=lambda: SQPSettings(
-        max_iter=30, constraint_tol=1e-5, qp_margin=2e-5,
+    stage_sqp: SQPSettings = field(default_factory=lambda: SQPSettings(
+        max_iter=15, cost_rtol=1e-2, stop_when_feasible=True, constraint_tol=1e-5,
+        qp_margin=2e-5, admm=ADMMSettings(polish=True, max_iter=500)))
+    final_sqp: SQPSettings = field(default_factory=lambda: SQPSettings(
+        max_iter=20, cost_rtol=1e-4, constraint_tol=1e-5, qp_margin=2e-5,
         admm=ADMMSettings(polish=True, max_iter=500)))
     seed: int = 0
 
     _LABEL = "planner"  # "unknown planner setting ..."
     _ALLOW_INF = ("time_limit",)  # no time budget
-    _CHOICES = {"alpha_schedule": ("front", "uniform"), "shaping": ("exponential", "linear")}
+    _CHOICES = {"alpha_schedule": ("front", "uniform"), "shaping": ("exponential", "linear"),
+                "solver": ("sqp", "snopt", "ipopt", "nlopt")}
+    #: Keys of earlier versions and what replaced them (an error names the new key).
+    _RENAMED = {"stage_cost_rtol": "stage_sqp.cost_rtol", "stage_max_iter": "stage_sqp.max_iter",
+                "stage_stop_when_feasible": "stage_sqp.stop_when_feasible",
+                "final_cost_rtol": "final_sqp.cost_rtol", "final_max_iter": "final_sqp.max_iter"}
 
     def __post_init__(self) -> None:
         check_fields(self)  # every field against its annotation (ccdrake.settings)
@@ -167,10 +173,7 @@ class PlanSettings:
         need(self.graph_tolerance >= 0, "graph_tolerance", self.graph_tolerance, ">= 0 m")
         need(self.end_ramp >= 1, "end_ramp", self.end_ramp, ">= 1")
         need(self.path_length_weight >= 0, "path_length_weight", self.path_length_weight, ">= 0")
-        for key in ("stage_cost_rtol", "final_cost_rtol", "feasibility_tol"):
-            need(getattr(self, key) >= 0, key, getattr(self, key), ">= 0")
-        for key in ("stage_max_iter", "final_max_iter"):
-            need(getattr(self, key) >= 1, key, getattr(self, key), ">= 1")
+        need(self.feasibility_tol >= 0, "feasibility_tol", self.feasibility_tol, ">= 0")
         need(self.max_refinements >= 0, "max_refinements", self.max_refinements, ">= 0")
         need(self.goal_margin >= 0, "goal_margin", self.goal_margin, ">= 0 m")
         need(self.time_limit > 0, "time_limit", self.time_limit, "> 0 s")
@@ -194,11 +197,39 @@ class PlanSettings:
         Nested settings take nested dicts (``{"sqp": {"admm": {"max_iter": 500}}}``). Unknown
         keys, wrong types and out-of-range values raise SettingsError naming ``source`` (a
         file, ``--set``), the dotted key (after ``prefix``, e.g. ``"planner."``) and the value.
+        An ``sqp`` mapping sets its keys in both ``stage_sqp`` and ``final_sqp`` (their own
+        mappings, when also given, win).
         """
+        if isinstance(d, Mapping):
+            d = dict(d)
+            for old, new in cls._RENAMED.items():
+                if old in d:
+                    raise SettingsError(f"{source}: key '{prefix}{old}': renamed; set "
+                                        f"'{prefix}{new}' instead (value {d[old]!r})")
+            if "sqp" in d:
+                both = d.pop("sqp")
+                if not isinstance(both, Mapping):
+                    raise SettingsError(f"{source}: key '{prefix}sqp' must be a mapping of SQP "
+                                        f"settings (set in stage_sqp and final_sqp); got "
+                                        f"{both!r:.80}")
+                base_ = base or cls()
+                settings_from_dict(SQPSettings, both, base=base_.stage_sqp, source=source,
+                                   prefix=f"{prefix}sqp.")  # errors name the key as given
+                for key in ("stage_sqp", "final_sqp"):
+                    own = d.get(key, {})
+                    d[key] = _merged(both, own) if isinstance(own, Mapping) else own
         return settings_from_dict(cls, d, base=base, source=source, prefix=prefix)
 
     def make_shaping(self):
         return ExponentialShaping(self.eta) if self.shaping == "exponential" else LinearShaping()
+
+
+def _merged(base: Mapping, top: Mapping) -> dict:
+    """``base`` with ``top`` on it, nested mappings merged key by key."""
+    out = dict(base)
+    for k, v in top.items():
+        out[k] = _merged(out[k], v) if isinstance(v, Mapping) and isinstance(out.get(k), Mapping) else v
+    return out
 
 
 class _Clock:
@@ -305,19 +336,19 @@ class _Planner:
         early = self._setup()
         if early is not None:
             return early
-        problem, seq, robot = self.problem, self.seq, self.robot
-        X = self._initial_path(problem)
+        template, seq, robot = self.template, self.seq, self.robot
+        X = self._initial_path(template)
         n_all = len(self.objects)
         end_kw = dict(sequence=None if seq is None else seq.as_dict(), n_objects=n_all,  # Ctrl-C
                       n_initial=n_all if seq is None else len(seq.initial))  # Ctrl-C
         if interrupt.stop_requested():  # Ctrl-C: stop at this stage boundary
-            return self._interrupted(X, robot, problem, end_kw)  # Ctrl-C
-        if problem.free_end:
-            X = self._stage(problem, X, "initial_path", None, 1.0, [], [], force=True)[0]
-        X, failed, timed_out = self._continuation(problem, X, seq)
+            return self._interrupted(X, robot, template, end_kw)  # Ctrl-C
+        if template.free_end:
+            X = self._stage(template, X, "initial_path", None, 1.0, [], [], force=True)[0]
+        X, failed, timed_out = self._continuation(template, X, seq)
         if interrupt.stop_requested():  # Ctrl-C: stop at this stage boundary
-            return self._interrupted(X, robot, problem, end_kw)  # Ctrl-C
-        X, final_ok, val, problem = self._final(problem, X)
+            return self._interrupted(X, robot, template, end_kw)  # Ctrl-C
+        X, final_ok, val, template = self._final(template, X)
         self.clock.add("collision", self.collision_time)
         self.clock.add("qp", self.qp_time)
         status, msg = self._status(val, final_ok, timed_out)
@@ -326,7 +357,7 @@ class _Planner:
         return self._result(
             status, X, msg, validation=val.as_dict(), cost=float(np.sum(np.diff(X, axis=0) ** 2)),
             min_clearance=float(val.min_clearance), iterations=self.n_iter,
-            end_handling={**problem.end_handling.as_dict(), "goal_set": self.goal_set}, **end_kw,
+            end_handling={**template.end_handling.as_dict(), "goal_set": self.goal_set}, **end_kw,
         )
 
     def _setup(self) -> Result | None:
@@ -366,55 +397,55 @@ class _Planner:
             self.c_goal = float(np.min(col.clearance(np.asarray(scene.goal)[None], 0.0)))
         T, self.step_limit = self._discretize(robot, col)
         self.robot, self.col = robot, col
-        self.problem = self._problem(T)
+        self.template = self._template(T)
         self.clock.add("setup", time.perf_counter() - t)
         self.objects, self.seq = objects, seq
-        self.sqp = Sqp(s.sqp)
         self.n_iter = 0
         self.collision_time = 0.0
         self.qp_time = 0.0
         return None
 
-    def _initial_path(self, problem) -> np.ndarray:
+    def _initial_path(self, template) -> np.ndarray:
         """The path that ignores collisions (Algorithm 2, line 3): the straight line, the start
         repeated for a free end, or the car driving along the line."""
         scene = self.scene
-        T = problem.T
-        X = problem.straight_line() if not problem.free_end else np.tile(scene.start, (T, 1))
+        T = template.T
+        X = template.straight_line() if not template.free_end else np.tile(scene.start, (T, 1))
         if getattr(scene, "nonholonomic", False):  # issue 9 hook: the car drives the line
             from ccdrake.nonholonomic import initial_path
 
             X = initial_path(scene.start, scene.goal, T, scene.reverse)
         return X
 
-    def _continuation(self, problem, X, seq):
+    def _continuation(self, template, X, seq):
         """V_init, then each leaf set with its alphas (Algorithm 2, lines 4-12); returns the
         path, the names of the failed stages and whether the time limit (or Ctrl-C) cut it."""
         failed: list[str] = []
         if seq is None:  # no interpolation: the final solve faces every object at once
             return X, failed, False
         env = list(seq.initial)
-        X, ok = self._stage(problem, X, "initial", None, 1.0, env, [])
+        X, ok, _ = self._stage(template, X, "initial", None, 1.0, env, [])
         if not ok:
             failed.append("initial")
         for k, leaf_set in enumerate(seq.leaf_sets):
             if self.elapsed() > self.s.time_limit or interrupt.stop_requested():  # (or Ctrl-C)
                 return X, failed, True
             interp = [(seq.parent[j], j) for j in leaf_set]
-            X, ok = self._leaf_set(problem, X, k, env, interp)
+            X, ok = self._leaf_set(template, X, k, env, interp)
             if not ok:
                 failed.append(f"leaf set {k}")
             env = env + list(leaf_set)
         return X, failed, False
 
-    def _final(self, problem, X):
+    def _final(self, template, X):
         """The final solve on every object, validated; densified and re-solved while the
         validator finds a gap between waypoints. Returns (X, final solve ok, validation, the
-        problem of the last solve)."""
+        template of the last solve)."""
         from ccdrake.validation import validate
 
         s, scene, robot, n_all = self.s, self.scene, self.robot, len(self.objects)
-        X, final_ok = self._stage(problem, X, "final", None, 1.0, list(range(n_all)), [], force=True)
+        X, final_ok, _ = self._stage(template, X, "final", None, 1.0, list(range(n_all)), [],
+                                     force=True)
         t = time.perf_counter()
         val = validate(scene, X, robot=robot)
         self.clock.add("validation", time.perf_counter() - t)
@@ -424,14 +455,14 @@ class _Planner:
             refinements += 1
             Xd = self._densify(X)
             t = time.perf_counter()
-            problem = self._problem(Xd.shape[0])
+            template = self._template(Xd.shape[0])
             self.clock.add("setup", time.perf_counter() - t)
-            X, final_ok = self._stage(problem, Xd, "refine", None, 1.0, list(range(n_all)), [],
-                                      force=True)
+            X, final_ok, _ = self._stage(template, Xd, "refine", None, 1.0, list(range(n_all)),
+                                         [], force=True)
             t = time.perf_counter()
             val = validate(scene, X, robot=robot)
             self.clock.add("validation", time.perf_counter() - t)
-        return X, final_ok, val, problem
+        return X, final_ok, val, template
 
     def _status(self, val, final_ok: bool, timed_out: bool) -> tuple[PlanStatus, str]:
         """The plan's status: SOLVED only when validated; otherwise what stopped it."""
@@ -450,7 +481,7 @@ class _Planner:
             return PlanStatus.ITERATION_LIMIT, val.summary()
         return PlanStatus.INFEASIBLE, val.summary()
 
-    def _interrupted(self, X, robot, problem, end_kw) -> Result:
+    def _interrupted(self, X, robot, template, end_kw) -> Result:
         """Ctrl-C (`ccdrake.interrupt`): the path so far, with status INTERRUPTED, validated
         unless a second Ctrl-C interrupts the validation too; the message says which."""
         from ccdrake.validation import validate
@@ -475,14 +506,15 @@ class _Planner:
             validation=None if val is None else val.as_dict(),
             cost=float(np.sum(np.diff(X, axis=0) ** 2)),
             min_clearance=float("nan") if val is None else float(val.min_clearance),
-            iterations=getattr(self, "n_iter", 0), end_handling=problem.end_handling.as_dict(),
+            iterations=getattr(self, "n_iter", 0), end_handling=template.end_handling.as_dict(),
             **end_kw,
         )
 
-    def _problem(self, T: int) -> PathProblem:
-        """The program of T waypoints on the scene's robot and collision model."""
+    def _template(self, T: int) -> PathTemplate:
+        """The program of T waypoints on the scene's robot and collision model, without the
+        stages' collision constraints."""
         s = self.s
-        return PathProblem(
+        return PathTemplate(
             self.scene, self.robot, self.col, T, self.d_hat, midpoints=s.midpoints, end_ramp=s.end_ramp,
             path_length_weight=s.path_length_weight, path_length_frame=s.path_length_frame,
             start_clearance=self.c_start, goal_clearance=self.c_goal, step_limit=self.step_limit,
@@ -514,7 +546,7 @@ class _Planner:
                            int(s.waypoints), int(s.max_waypoints))
         return T, step_limits(levers, s.max_step)
 
-    def _leaf_set(self, problem, X, k, env, interp):
+    def _leaf_set(self, template, X, k, env, interp):
         """Glue leaf set k: alpha from 0 to 1 (Algorithm 2, lines 5-9)."""
         s = self.s
         alpha, step = 0.0, s.alpha_step
@@ -528,12 +560,13 @@ class _Planner:
                 alphas = [float(front_alpha(obj[p], obj[j], self.shaping, a_next)) for p, j in interp]
             else:
                 alphas = a_next
-            X_new, ok = self._stage(problem, X, "interpolate", k, alphas, env, interp, tau=a_next)
+            X_new, ok, stage = self._stage(template, X, "interpolate", k, alphas, env, interp,
+                                           tau=a_next)
             if ok:
                 X, alpha = X_new, a_next
                 if s.adaptive_alpha:
                     step = min(2.0 * step, 1.0)
-            elif not self._interpolated_violated(problem, X_new):
+            elif not self._interpolated_violated(stage, X_new):
                 # The leaf objects are cleared; what is violated is fixed geometry, which a smaller
                 # alpha step cannot help with: move on (the final stage decides).
                 X, alpha, ok_all = X_new, a_next, False
@@ -543,68 +576,92 @@ class _Planner:
                 X, alpha, ok_all = X_new, a_next, False  # keep going; the final stage decides
         return X, ok_all
 
+    def _interpolated_violated(self, stage, X) -> bool:
+        """Whether any interpolated (leaf) row of the stage is violated at path X."""
+        t = time.perf_counter()
+        out = stage.collision.interpolated_violated(X, self.s.stage_sqp.constraint_tol)
+        self.collision_time += time.perf_counter() - t
+        return out
+
     def _stop_now(self, info) -> bool:
         """SQP callback after every QP: stop the solve once the time limit has passed or Ctrl-C
         was pressed (the stage then ends STOPPED, and the planner stops at its boundary)."""
         return self.elapsed() > self.s.time_limit or interrupt.stop_requested()
 
-    def _interpolated_violated(self, problem, X) -> bool:
-        """Whether any interpolated (leaf) row is violated at path X (one collision query)."""
-        t = time.perf_counter()
-        r = problem.constraint.evaluate(X)
-        self.collision_time += time.perf_counter() - t
-        return bool(np.any(r.c[r.contacts.kind == INTERPOLATED] < -self.s.sqp.constraint_tol))
-
-    def _stage(self, problem, X, kind, k, alpha, fixed, interp, force=False, tau=None):
-        """One subproblem: set the environment in place, refine the path by SQP.
+    def _stage(self, template, X, kind, k, alpha, fixed, interp, force=False, tau=None):
+        """One subproblem: its Drake program (`PathTemplate.stage`), solved from path X.
 
         ``alpha``: one value or one per interpolated pair; ``tau``: the schedule parameter.
+        Returns (path, ok, the stage program).
         """
         t = time.perf_counter()
+        final = kind in ("final", "refine")
         env = Environment.of(fixed, interp, alpha, self.shaping)
-        problem.set_environment(env)
         # The arcs' bulge out of the swept hulls matters to the validator, i.e. to the path
         # that is returned: only the final and refinement solves pay for it.
-        problem.arc_margin = kind in ("final", "refine") and self.s.arc_margin
-        nlp = problem.nlp()
-        x = nlp.reduce(X)
-        skipped = False
+        stage = template.stage(env, arc_margin=final and self.s.arc_margin)
+        X = np.asarray(X, dtype=float)
         if self.s.skip_feasible and not force:
             tq = time.perf_counter()
-            c, _, lo, hi = nlp.constraints(x)
+            viol = stage.max_violation(X)
             self.collision_time += time.perf_counter() - tq
-            viol = float(np.max(np.maximum(lo - c, c - hi), initial=0.0))
             if viol <= self.s.feasibility_tol:
-                skipped = True
-                ok, it, status, cost = True, 0, "skipped", float("nan")
-        if not skipped:
-            if kind in ("final", "refine"):
-                sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.final_cost_rtol,
-                                         max_iter=min(self.s.sqp.max_iter, self.s.final_max_iter))
-            else:
-                sq = dataclasses.replace(self.s.sqp, cost_rtol=self.s.stage_cost_rtol,
-                                         max_iter=min(self.s.sqp.max_iter, self.s.stage_max_iter),
-                                         stop_when_feasible=self.s.stage_stop_when_feasible)
-            res = self.sqp.solve(nlp, x, settings=sq, callback=self._stop_now)
-            x = res.x
+                return self._record(stage, X, kind, k, alpha, tau, t, "skipped", 0, viol,
+                                    float("nan")), True, stage
+        sq = self.s.final_sqp if final else self.s.stage_sqp
+        X, status, it, viol, cost, ok = self._solve(stage, X, sq)
+        return self._record(stage, X, kind, k, alpha, tau, t, status, it, viol, cost), ok, stage
+
+    def _solve(self, stage, X, sq):
+        """Solve a stage's program with the configured solver from path X:
+        (path, status text, iterations, violation, cost, ok)."""
+        if self.s.solver == "sqp":
+            solver = SqpSolver(sq, fast_constraints=stage.constraint_routes,
+                               fast_costs=stage.cost_routes, callback=self._stop_now)
+            result = solver.Solve(stage.prog, X.reshape(-1))
+            res = solver.last_details
+            X = result.GetSolution(stage.X)
             viol = float(res.violation)
-            it, status, cost = res.iterations, res.status.value if hasattr(res.status, "value") else str(res.status), res.cost
-            ok = res.status == SqpStatus.CONVERGED or viol <= self.s.sqp.constraint_tol
             self.n_iter += res.iterations
             self.collision_time += res.timings.get("constraints", 0.0)
             self.qp_time += res.timings.get("qp", 0.0)
-        X = nlp.full(x)
+            ok = res.status == SqpStatus.CONVERGED or viol <= sq.constraint_tol
+            return X, res.status.value, res.iterations, viol, res.cost, ok
+        result = drake_solver(self.s.solver).Solve(stage.prog, X.reshape(-1), None)
+        X = result.GetSolution(stage.X)
+        viol = stage.max_violation(X)
+        ok = result.is_success() or viol <= sq.constraint_tol
+        return (X, result.get_solution_result().name, 0, viol,
+                float(np.sum(np.diff(X, axis=0) ** 2)), ok)
+
+    def _record(self, stage, X, kind, k, alpha, tau, t, status, it, viol, cost):
+        """The stage's `StageRecord` (kept, logged, sent to ``progress``); returns X."""
+        env = stage.env
         a_rec = float(tau if tau is not None else np.max(alpha))
         rec = StageRecord(kind=kind, leaf_set=k, alpha=a_rec, n_fixed=len(env.fixed),
                           interpolated=[list(p) for p in env.pairs], status=status,
                           iterations=int(it), time=time.perf_counter() - t, violation=viol,
-                          cost=float(cost), skipped=skipped, path=X.tolist(),
+                          cost=float(cost), skipped=status == "skipped", path=X.tolist(),
                           alphas=list(env.alphas), fixed=list(env.fixed))
         self.stages.append(rec)
         self.clock.add(f"stage_{kind}", rec.time)
         log.info("stage %s k=%s alpha=%.3f: %s in %d it, %.3f s, violation %.2e",
                  kind, k, a_rec, status, it, rec.time, viol)
         if self.progress is not None:
-            self.progress({"kind": kind, "leaf_set": k, "alpha": a_rec, "status": status, "time": rec.time,
-                           "iterations": it, "violation": viol, "elapsed": self.elapsed(), "skipped": skipped})
-        return X, ok
+            self.progress({"kind": kind, "leaf_set": k, "alpha": a_rec, "status": status,
+                           "time": rec.time, "iterations": it, "violation": viol,
+                           "elapsed": self.elapsed(), "skipped": rec.skipped})
+        return X
+
+
+def drake_solver(name: str):
+    """A Drake solver of the stages by name (`PlanSettings.solver`); SolverNotFound when this
+    Drake wheel does not have it enabled."""
+    from pydrake.solvers import IpoptSolver, NloptSolver, SnoptSolver
+
+    cls = {"snopt": SnoptSolver, "ipopt": IpoptSolver, "nlopt": NloptSolver}[name]
+    solver = cls()
+    if not (solver.available() and solver.enabled()):
+        raise SolverNotFound(f"PlanSettings.solver = {name!r}: {cls.__name__} is not available "
+                             f"or not enabled in this Drake build")
+    return solver

@@ -169,4 +169,4 @@ def test_planner_block_is_valid_settings():
 
     for n in (3, 8, 10):
         st = PlanSettings.from_dict(maze_scene(0, cells=n).planner)
-        assert st.waypoints >= 2.35 * n * n and st.sqp.qp_solver == "clarabel"
+        assert st.waypoints >= 2.35 * n * n and st.stage_sqp.qp_solver == "clarabel"

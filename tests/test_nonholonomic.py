@@ -179,25 +179,27 @@ def box_car():
 
 def _problem(scene, robot, col, T):
     from ccdrake.environment import Environment
-    from ccdrake.program import PathProblem
+    from ccdrake.program import PathTemplate
 
-    pb = PathProblem(scene, robot, col, T, scene.safe_distance)
-    pb.set_environment(Environment.of(range(4)))
-    return pb
+    return PathTemplate(scene, robot, col, T, scene.safe_distance).stage(Environment.of(range(4)))
 
 
 def test_program_has_the_kinematic_constraint(box_car):
     scene, robot, col = box_car
     pb = _problem(scene, robot, col, 12)
-    assert pb.kinematics is not None and pb.kinematics_binding is not None
+    from ccdrake.program import KINEMATICS
+    from ccdrake.solvers.nlp import ProgramNlp
+
+    kin = pb.template.kinematics
+    assert kin is not None and KINEMATICS in pb.constraint_routes
     descs = [b.evaluator().get_description() for b in pb.prog.GetAllConstraints()]
-    assert pb.kinematics.description in descs
-    nlp = pb.nlp()
-    X = pb.straight_line()
-    c, J, lo, hi = nlp.constraints(nlp.reduce(X))
-    n_kin = pb.kinematics.num_rows(12)
+    assert KINEMATICS in descs
+    nlp = ProgramNlp(pb.prog, pb.constraint_routes, pb.cost_routes)
+    X = pb.template.straight_line()
+    c, J, lo, hi = nlp.constraints(nlp.reduce(X.reshape(-1)))
+    n_kin = kin.num_rows(12)
     assert J.shape == (c.size, nlp.n) and c.size >= n_kin
-    klo, khi = pb.kinematics.bounds(12)
+    klo, khi = kin.bounds(12)
     np.testing.assert_array_equal(lo[-n_kin:], klo)
     np.testing.assert_array_equal(hi[-n_kin:], khi)
     # The straight diagonal slips: the equality rows are violated.
@@ -206,7 +208,7 @@ def test_program_has_the_kinematic_constraint(box_car):
     import dataclasses
 
     holo = dataclasses.replace(scene, turning_radius=None)
-    assert _problem(holo, robot, col, 12).kinematics is None
+    assert _problem(holo, robot, col, 12).template.kinematics is None
 
 
 def test_snopt_solves_the_car_program(box_car):
@@ -219,13 +221,13 @@ def test_snopt_solves_the_car_program(box_car):
     scene, robot, col = box_car
     pb = _problem(scene, robot, col, 24)
     X0 = mut.initial_path(scene.start, scene.goal, 24)  # along the diagonal, ends slipping
-    assert pb.kinematics.violation(X0) > 0.05
+    kin = pb.template.kinematics
+    assert kin.violation(X0) > 0.05
     res = SnoptSolver().Solve(pb.prog, X0.reshape(-1))
     assert res.is_success(), res.get_solution_result()
     X = res.GetSolution(pb.X)
-    assert pb.kinematics.violation(X) < 1e-6
-    c, _ = pb.constraint.rows(X)
-    assert c.min() >= -1e-6
+    assert kin.violation(X) < 1e-6
+    assert pb.max_violation(X) <= 1e-6
     np.testing.assert_allclose(X[[0, -1]], [scene.start, scene.goal], atol=1e-9)
     # Our validator agrees (along the arcs, against the same four walls).
     v = validate(scene, X)

@@ -103,7 +103,16 @@ def test_settings_validation():
     with pytest.raises(SettingsError, match=r"key 'sqp.iters': unknown SQPSettings setting"):
         PlanSettings.from_dict({"sqp": {"iters": 3}})
     s = PlanSettings.from_dict({"waypoints": 20, "sqp": {"max_iter": 7}})
-    assert s.waypoints == 20 and s.sqp.max_iter == 7
+    assert s.waypoints == 20 and s.stage_sqp.max_iter == 7 and s.final_sqp.max_iter == 7
+    # Stage and final SQP are layers of their own; ``sqp`` sets both, their own keys win.
+    s = PlanSettings.from_dict({"sqp": {"max_iter": 7, "admm": {"rho": 0.2}},
+                                "final_sqp": {"max_iter": 9, "admm": {"max_iter": 50}}})
+    assert (s.stage_sqp.max_iter, s.final_sqp.max_iter) == (7, 9)
+    assert s.final_sqp.admm.rho == 0.2 and s.final_sqp.admm.max_iter == 50
+    assert s.stage_sqp.stop_when_feasible and not s.final_sqp.stop_when_feasible
+    with pytest.raises(SettingsError, match=r"key 'stage_max_iter': renamed; set "
+                                            r"'stage_sqp.max_iter'"):
+        PlanSettings.from_dict({"stage_max_iter": 3})
     assert json.dumps(s.as_dict(), default=str)
 
 
@@ -126,9 +135,9 @@ def test_alpha_steps_shrink_only_for_leaf_violations(monkeypatch):
     p.t0 = __import__("time").perf_counter()
     calls = []
 
-    def fake_stage(problem, X, kind, k, alphas, env, interp, tau=None, force=False):
+    def fake_stage(template, X, kind, k, alphas, env, interp, tau=None, force=False):
         calls.append(tau)
-        return X, False  # every subproblem "fails"
+        return X, False, None  # every subproblem "fails"
 
     class Col:
         objects = None
@@ -139,11 +148,11 @@ def test_alpha_steps_shrink_only_for_leaf_violations(monkeypatch):
     monkeypatch.setattr(p, "_stage", fake_stage)
     s = dataclasses.replace(PlanSettings(), alpha_schedule="uniform", alpha_step=0.25)
     p.s = s
-    monkeypatch.setattr(p, "_interpolated_violated", lambda problem, X: False)
+    monkeypatch.setattr(p, "_interpolated_violated", lambda stage, X: False)
     p._leaf_set(Pb(), np.zeros((3, 3)), 0, [0], [(0, 1)])
     assert calls == [0.25, 0.5, 0.75, 1.0]  # fixed geometry violated: no retries
     calls.clear()
-    monkeypatch.setattr(p, "_interpolated_violated", lambda problem, X: True)
+    monkeypatch.setattr(p, "_interpolated_violated", lambda stage, X: True)
     p._leaf_set(Pb(), np.zeros((3, 3)), 0, [0], [(0, 1)])
     assert calls[:3] == [0.25, 0.125, 0.0625]  # leaf violated: halve and retry
     assert len(calls) > 10
@@ -151,7 +160,8 @@ def test_alpha_steps_shrink_only_for_leaf_violations(monkeypatch):
 
 def test_iteration_limit_status():
     # Without interpolation and one QP solve, the straight line through the slit stays infeasible.
-    settings = PlanSettings.from_dict({"interpolation": False, "final_max_iter": 1, "max_refinements": 0})
+    settings = PlanSettings.from_dict({"interpolation": False, "final_sqp": {"max_iter": 1},
+                                         "max_refinements": 0})
     r = plan(load("car_gap"), settings)
     assert r.status == PlanStatus.ITERATION_LIMIT and not r.success
     assert r.stages[-1].kind == "final" and r.stages[-1].status == "iteration_limit"

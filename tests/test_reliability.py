@@ -453,7 +453,7 @@ def test_settings_of_the_wrong_type_name_the_source_key_and_value(tmp_path, caps
 def test_plan_accepts_a_dict_of_settings_and_says_what_it_wants():
     scene = scenes.load("car_gap")
     r = plan(scene, {"waypoints": 12, "sqp": {"max_iter": 20}, "max_refinements": 0})
-    assert r.settings["waypoints"] == 12 and r.settings["sqp"]["max_iter"] == 20
+    assert r.settings["waypoints"] == 12 and r.settings["final_sqp"]["max_iter"] == 20
     assert r.path.shape == (12, 3)
     with pytest.raises(ProblemError, match=r"plan: scene must be a Scene, a scene file path or "
                                            r"a scene name; got int 42"):

@@ -277,7 +277,7 @@ def planner_block(cells: int) -> dict:
       every step) our ADMM needed 1000-20000 iterations where the interior-point solver needs
       10-15 (measured on a 4 x 4 maze; benchmarks/README.md), and its inexact steps stalled the
       SQP.
-    * ``stage_max_iter: 30``: squeezing a U-turn round a wall end as the wall reaches its full
+    * ``stage_sqp.max_iter: 30``: squeezing a U-turn round a wall end as the wall reaches its full
       length takes the SQP more than the default 15 QPs; with 15, seeds 3 and 12 of 0..19
       failed (the wall cut through the path), with 30 all 20 validated (benchmarks/README.md).
     * ``sqp.constraint_tol`` and ``feasibility_tol`` 5e-5 m: the slip and curvature rows
@@ -289,8 +289,8 @@ def planner_block(cells: int) -> dict:
         "waypoints": T,
         "max_waypoints": max(T, 96),
         "feasibility_tol": 5e-5,
-        "stage_max_iter": 30,
-        "sqp": {"qp_solver": "clarabel", "constraint_tol": 5e-5},
+        "sqp": {"qp_solver": "clarabel", "constraint_tol": 5e-5},  # stage and final SQP
+        "stage_sqp": {"max_iter": 30},
     }
 
 

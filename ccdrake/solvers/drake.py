@@ -324,26 +324,33 @@ _SQP_STATUS_TO_DRAKE = {
 
 
 class SqpSolver(PythonSolver):
-    """l1 exact-penalty trust-region SQP (see the module docstring), also a Drake solver.
+    """l1 exact-penalty trust-region SQP (`ccdrake.solvers.sqp`), as a Drake solver.
 
-    `solve_model` runs on any `NlpModel`. As a ``SolverInterface``,
     ``Solve(prog, initial_guess=None, solver_options=None[, result])`` wraps ``prog`` in a
-    `ProgramNlp` (with the constructor's ``fast_constraints``) and returns (or fills) a
-    ``MathematicalProgramResult`` built as `AdmmSolver` does (a carrier LP result holding our x
-    and cost: its solver id and details stay CLP's); our `SqpResult` is `last_details`.
-    Options set for ``SqpSolver.id()`` in ``solver_options`` override settings fields
-    (``"admm.<field>"`` for the nested ADMM settings).
+    `ProgramNlp` (with the constructor's fast routes: ``fast_constraints`` description ->
+    object with ``rows(x)``, ``fast_costs`` description -> object with ``residual(x)``), runs
+    the SQP from the initial guess and returns (or fills) a ``MathematicalProgramResult`` built
+    as `AdmmSolver` does (a carrier LP result holding our x and cost: its solver id and details
+    stay CLP's); our `SqpResult` is `last_details` (its ``x`` is over the model's free
+    variables; ``GetSolution`` gives every variable). ``callback(info)`` is called after every
+    QP (`Sqp.solve`); returning True stops the solve. Options set for ``SqpSolver.id()`` in
+    ``solver_options`` override settings fields (``"admm.<field>"`` for the nested ADMM).
+    `solve_model` runs on any `NlpModel` directly.
     """
 
     SOLVER_ID = _SQP_ID
 
     def __init__(self, settings: SQPSettings | None = None,
-                 fast_constraints: dict[str, Any] | None = None) -> None:
+                 fast_constraints: dict[str, Any] | None = None,
+                 fast_costs: dict[str, Any] | None = None,
+                 callback=None) -> None:
         SolverInterface.__init__(self)
         if settings is not None and not isinstance(settings, SQPSettings):
             raise SettingsError(f"settings must be an SQPSettings; got {type(settings).__name__}")
         self.settings = settings or SQPSettings()
         self.fast_constraints = fast_constraints
+        self.fast_costs = fast_costs
+        self.callback = callback
         self.last_details: SqpResult | None = None
         self._sqp = Sqp(self.settings)
 
@@ -363,17 +370,18 @@ class SqpSolver(PythonSolver):
         why = self.ExplainUnsatisfiedProgramAttributes(prog)
         if why:
             raise ProblemError(why)
-        model = ProgramNlp(prog, self.fast_constraints)
+        model = ProgramNlp(prog, self.fast_constraints, self.fast_costs)
         if x0 is None:
             x0 = prog.GetInitialGuess(prog.decision_variables())
         x0 = np.asarray(x0, dtype=np.float64).reshape(-1)
-        if x0.size != model.n:
-            raise ProblemError(f"initial_guess must have .size = {model.n}. "
+        if x0.size != prog.num_vars():
+            raise ProblemError(f"initial_guess must have .size = {prog.num_vars()}. "
                                f"Got .size = {x0.size} instead.")
         x0 = np.where(np.isnan(x0), 0.0, x0)
-        details = self.solve_model(model, x0, settings=settings)
-        out = carrier_result(prog, details.x, details.cost, _SQP_STATUS_TO_DRAKE[details.status],
-                              result)
+        details = self.solve_model(model, model.reduce(x0), callback=self.callback,
+                                   settings=settings)
+        out = carrier_result(prog, model.full(details.x), details.cost,
+                             _SQP_STATUS_TO_DRAKE[details.status], result)
         return out, details
 
     def solve_model(self, model: NlpModel, x0, callback=None,
@@ -386,13 +394,14 @@ class SqpSolver(PythonSolver):
 
 
 def solve_nlp_program(prog: MathematicalProgram, x0=None, settings: SQPSettings | None = None,
-                  fast_constraints: dict[str, Any] | None = None,
-                  result: MathematicalProgramResult | None = None,
-                  ) -> tuple[MathematicalProgramResult, SqpResult]:
+                      fast_constraints: dict[str, Any] | None = None,
+                      result: MathematicalProgramResult | None = None,
+                      fast_costs: dict[str, Any] | None = None,
+                      ) -> tuple[MathematicalProgramResult, SqpResult]:
     """Solve ``prog`` by SQP from ``x0`` (default: the program's initial guess, NaN -> 0).
 
     Returns (Drake result holding x, the total cost and our status mapped to a
     SolutionResult, `SqpResult`). See `SqpSolver` for how the Drake result is built.
     """
-    solver = SqpSolver(settings, fast_constraints)
+    solver = SqpSolver(settings, fast_constraints, fast_costs)
     return solver._solve_program(prog, x0, solver.settings, result)

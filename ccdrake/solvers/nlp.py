@@ -1,10 +1,12 @@
 """A Drake ``MathematicalProgram`` as an `NlpModel` for the SQP (`ccdrake.solvers.sqp`).
 
 Quadratic and linear costs and linear constraints become exact matrices (parsed once by
-`ccdrake.solvers.drake.parse_program`), any other cost or constraint is differentiated with
-AutoDiffXd, and a constraint whose description is a key of ``fast_constraints`` gives its
-rows from its own ``rows(x)`` method (the planner's collision constraint: all near pairs as
-rows, which Drake's fixed-size view cannot express).
+`ccdrake.solvers.parse.parse_program`), any other cost or constraint is differentiated with
+AutoDiffXd, unless its description names a *fast route*: a constraint route's ``rows(x)`` gives
+its rows (the planner's collision constraint: all near pairs as rows, which Drake's fixed-size
+view cannot express), a cost route's ``residual(x)`` its Gauss-Newton model. Variables that
+the bounds fix (``lower == upper``: the path's start) are eliminated, so the SQP's QPs are over
+the free variables only.
 """
 
 from __future__ import annotations
@@ -19,9 +21,21 @@ from pydrake.solvers import MathematicalProgram
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.solvers.parse import parse_program
 
-__all__ = ["ProgramNlp"]
+__all__ = ["ProgramNlp", "Rows"]
 
 
+class Rows:
+    """Linearised rows ``lo <= c + J dx <= hi``: c, lo, hi (R,), J sparse (R, n), and optional
+    keys (R,) int64 naming each row across calls (dual warm starts). Unpacks as
+    ``c, J, lo, hi``."""
+
+    __slots__ = ("c", "J", "lo", "hi", "keys")
+
+    def __init__(self, c, J, lo, hi, keys=None) -> None:
+        self.c, self.J, self.lo, self.hi, self.keys = c, J, lo, hi, keys
+
+    def __iter__(self):
+        return iter((self.c, self.J, self.lo, self.hi))
 
 
 class _Bfgs:
@@ -54,114 +68,193 @@ class _Bfgs:
 
 
 class ProgramNlp:
-    """A pydrake ``MathematicalProgram`` as an `NlpModel` (variables in
-    ``prog.decision_variables()`` order).
+    """A pydrake ``MathematicalProgram`` as an `NlpModel` over its free variables.
 
-    - bounding boxes -> ``lower`` / ``upper`` (intersected);
+    - bounding boxes -> ``lower`` / ``upper`` (intersected); variables they fix are eliminated
+      (``full`` / ``reduce`` map between the program's variables, in
+      ``prog.decision_variables()`` order, and the model's);
     - linear (in)equality constraints -> rows with a constant Jacobian;
     - quadratic costs exactly (a non-convex one contributes its exact value and gradient, and
       the PSD part of its Hessian, eigenvalues clipped at 0, to the model Hessian); linear costs;
+    - a cost whose description is a key of ``fast_costs``: ``fast_costs[desc].residual(x_b) ->
+      (r, J)`` with the cost ``0.5 |r|^2`` (Gauss-Newton Hessian ``J'J``), ``x_b`` the values of
+      that binding's variables, J (m, len(x_b)) dense or sparse;
     - any other cost by automatic differentiation of its evaluator, with a per-binding damped
       BFGS model Hessian (Powell damping keeps it positive definite; initial matrix
       ``generic_hessian_init * I``, rescaled by y'y / s'y at the first usable pair). The
       update uses every pair of successive evaluation points (accepted or trial);
-    - any other constraint by automatic differentiation (rows with both bounds infinite are
-      dropped), unless its description string
-      (``binding.evaluator().get_description()``) is a key of ``fast_constraints``: then
-      ``fast_constraints[desc].rows(x_b) -> (c, J, lo, hi)`` gives the rows, with ``x_b`` the
-      values of that binding's variables and ``J`` (R_b, len(x_b)) dense or sparse; R_b may
-      vary between calls.
+    - a constraint whose description is a key of ``fast_constraints``:
+      ``fast_constraints[desc].rows(x_b) -> Rows`` (or ``(c, J, lo, hi)``), J (R_b, len(x_b));
+      R_b may vary between calls. Their rows come first, in the dict's order, then the linear
+      rows, then the generic (autodiff) ones (rows with both bounds infinite dropped).
 
     ``row_blocks`` lists ``(name, start, stop)`` for the rows of the latest `constraints` call.
     """
 
     def __init__(self, prog: MathematicalProgram,
                  fast_constraints: dict[str, Any] | None = None,
+                 fast_costs: dict[str, Any] | None = None,
                  generic_hessian_init: float = 1.0) -> None:
         if not (generic_hessian_init > 0 and np.isfinite(generic_hessian_init)):
             raise SettingsError(f"generic_hessian_init must be a finite float > 0; "
                                 f"got {generic_hessian_init!r}")
         fast_constraints = dict(fast_constraints or {})
-        for desc, obj in fast_constraints.items():
-            if not callable(getattr(obj, "rows", None)):
-                raise ProblemError(f"fast_constraints[{desc!r}] must have a rows(x) method; "
-                                   f"got {type(obj).__name__}")
+        fast_costs = dict(fast_costs or {})
+        for kind, table, method in (("fast_constraints", fast_constraints, "rows"),
+                                    ("fast_costs", fast_costs, "residual")):
+            for desc, obj in table.items():
+                if not callable(getattr(obj, method, None)):
+                    raise ProblemError(f"{kind}[{desc!r}] must have a {method}(x) method; "
+                                       f"got {type(obj).__name__}")
         self.prog = prog
-        pm = parse_program(prog, fast_descriptions=fast_constraints)
-        self.n = pm.n
-        self.lower, self.upper = pm.lower, pm.upper
-        unused = sorted(set(fast_constraints) - {d for d, _ in pm.fast})
-        if unused:
-            raise ProblemError(f"fast_constraints keys {unused} match no constraint description "
-                               f"of the program")
-        self._fast_cons = [(d, fast_constraints[d], idx) for d, idx in pm.fast]
+        pm = parse_program(prog, fast_descriptions=fast_constraints,
+                           fast_cost_descriptions=fast_costs)
+        N = pm.n
+        fixed = pm.lower == pm.upper
+        self.free = np.flatnonzero(~fixed)
+        self._fixed = np.flatnonzero(fixed)
+        self._x_fixed = pm.lower[fixed].copy()
+        self.n = self.free.size
+        self.lower, self.upper = pm.lower[self.free], pm.upper[self.free]
+        for kind, what, table, found in (
+                ("fast_constraints", "constraint", fast_constraints, pm.fast),
+                ("fast_costs", "cost", fast_costs, pm.fast_costs)):
+            unused = sorted(set(table) - {d for d, _ in found})
+            if unused:
+                raise ProblemError(f"{kind} keys {unused} match no {what} description of the "
+                                   f"program")
+        where = {d: idx for d, idx in pm.fast}
+        self._fast_cons = [(d, fast_constraints[d], where[d]) for d in fast_constraints]
+        self._fast_costs = [(d, fast_costs[d], idx) for d, idx in pm.fast_costs]
         self._generic_cons = pm.generic_constraints
         lin = ~pm.is_box  # bounding boxes are the variable bounds
-        self._A_lin = pm.A[np.flatnonzero(lin)]
-        Alc = self._A_lin.tocoo()
-        self._lin_coo = (Alc.row, Alc.col, Alc.data)
+        self._A_lin = pm.A[np.flatnonzero(lin)].tocsc()
+        self._A_lin_f = self._A_lin[:, self.free].tocsr()
         self._lo_lin, self._hi_lin = pm.lo[lin], pm.hi[lin]
-        self._P, self._Ph, self._q, self._const = pm.P, pm.P_psd, pm.q, pm.const
+        P = pm.P.tocsc()
+        Ph = pm.P_psd.tocsc()
+        self._P_ff = P[self.free][:, self.free].tocsc()
+        self._P_fx = P[self.free][:, self._fixed].tocsc()
+        self._P_xx = P[self._fixed][:, self._fixed].tocsc()
+        self._Ph_ff = Ph[self.free][:, self.free].tocsc()
+        self._q_f, self._q_x, self._const = pm.q[self.free], pm.q[self._fixed], pm.const
         self._generic_costs = [(e, idx, _Bfgs(idx.size, generic_hessian_init))
                                for e, idx in pm.generic_costs]
-        if self._generic_costs:
-            self._bfgs_rows = np.concatenate([np.repeat(i, i.size) for _, i, _ in
-                                              self._generic_costs])
-            self._bfgs_cols = np.concatenate([np.tile(i, i.size) for _, i, _ in
-                                              self._generic_costs])
+        # Position of every program variable in the model (-1: fixed), to map Jacobian columns.
+        self._col = np.full(N, -1, dtype=np.int64)
+        self._col[self.free] = np.arange(self.n)
+        self._base = np.zeros(N)
+        self._base[self._fixed] = self._x_fixed
         self.row_blocks: list[tuple[str, int, int]] = []
 
+    # --- variables
+    def full(self, x: np.ndarray) -> np.ndarray:
+        """The program's variables (N,) for model variables x (n,)."""
+        out = self._base.copy()
+        out[self.free] = x
+        return out
+
+    def reduce(self, x_full: np.ndarray) -> np.ndarray:
+        """Model variables (n,) of the program's variables (N,)."""
+        return np.asarray(x_full, dtype=float).reshape(-1)[self.free]
+
+    def _columns(self, J, idx: np.ndarray) -> sp.csr_matrix:
+        """A binding's Jacobian (k, len(idx)) as rows over the model's variables."""
+        k = J.shape[0]
+        Jc = sp.coo_matrix(J)
+        col = self._col[idx[Jc.col]]
+        keep = col >= 0
+        return sp.csr_matrix((Jc.data[keep], (Jc.row[keep], col[keep])), shape=(k, self.n))
+
+    # --- NlpModel
     def cost(self, x: np.ndarray) -> tuple[float, np.ndarray, sp.spmatrix]:
         """Total cost of the program at x, its gradient and the PSD model Hessian."""
-        Px = self._P @ x
-        val = float(0.5 * x @ Px + self._q @ x + self._const)
-        grad = Px + self._q
-        if not self._generic_costs:
-            return val, grad, self._Ph
+        xf = self._x_fixed
+        Pfx = self._P_fx @ xf
+        grad = self._P_ff @ x + Pfx
+        val = (0.5 * float(x @ (self._P_ff @ x)) + float(x @ Pfx)
+               + 0.5 * float(xf @ (self._P_xx @ xf)))
+        if self._q_f.any() or self._q_x.any() or self._const:
+            grad = grad + self._q_f
+            val += float(self._q_f @ x + self._q_x @ xf + self._const)
+        H = self._Ph_ff
+        if not (self._fast_costs or self._generic_costs):
+            return val, grad, H
+        X = self.full(x)
+        for _, route, idx in self._fast_costs:
+            r, Jb = route.residual(X[idx])
+            r = np.asarray(r, float).ravel()
+            if r.size == 0:
+                continue
+            Jm = self._columns(Jb if sp.issparse(Jb) else np.asarray(Jb, float).reshape(r.size, -1),
+                               idx)
+            val += 0.5 * float(r @ r)
+            grad = grad + Jm.T @ r
+            H = H + (Jm.T @ Jm)
         for e, idx, bfgs in self._generic_costs:
-            xb = x[idx]
+            xb = X[idx]
             y = e.Eval(InitializeAutoDiff(xb))
             val += float(np.sum(ExtractValue(y)))
             gb = np.sum(ExtractGradient(y), axis=0)
-            np.add.at(grad, idx, gb)
+            gfull = np.zeros(X.size)
+            np.add.at(gfull, idx, gb)
+            grad = grad + gfull[self.free]
             bfgs.update(xb, gb)
-        vals = np.concatenate([bf.B.ravel() for _, _, bf in self._generic_costs])
-        Hg = sp.csr_matrix((vals, (self._bfgs_rows, self._bfgs_cols)), shape=(self.n, self.n))
-        return val, grad, self._Ph + Hg
+            rows, cols = np.repeat(idx, idx.size), np.tile(idx, idx.size)
+            r_, c_ = self._col[rows], self._col[cols]
+            keep = (r_ >= 0) & (c_ >= 0)
+            H = H + sp.csr_matrix((bfgs.B.ravel()[keep], (r_[keep], c_[keep])),
+                                  shape=(self.n, self.n))
+        return val, grad, sp.csc_matrix(H)
 
-    def constraints(self, x: np.ndarray):
-        """Rows ``lo <= c + J dx <= hi`` at x: linear, then generic (autodiff), then fast."""
-        r0, c0, v0 = self._lin_coo
-        rows, cols, vals = [r0], [c0], [v0]
-        cs, los, his = [self._A_lin @ x], [self._lo_lin], [self._hi_lin]
-        m = self._A_lin.shape[0]
-        blocks = [("linear", 0, m)] if m else []
-        for name, e, idx, keep, lo, hi in self._generic_cons:
-            y = e.Eval(InitializeAutoDiff(x[idx]))
-            cb = ExtractValue(y).ravel()[keep]
-            Jb = ExtractGradient(y)[keep]
-            k = cb.size
-            rows.append(np.repeat(np.arange(k) + m, idx.size))
-            cols.append(np.tile(idx, k)), vals.append(Jb.ravel())
-            cs.append(cb), los.append(lo), his.append(hi)
-            blocks.append((name, m, m + k))
-            m += k
+    def constraints(self, x: np.ndarray) -> Rows:
+        """Rows ``lo <= c + J dx <= hi`` at x: fast routes, then linear, then generic."""
+        X = self.full(x)
+        Js, cs, los, his, keys = [], [], [], [], []
+        blocks, m, keyed = [], 0, False
         for name, obj, idx in self._fast_cons:
-            cb, Jb, lo, hi = obj.rows(x[idx])
+            out = obj.rows(X[idx])
+            cb, Jb, lo, hi = out
+            kb = getattr(out, "keys", None) if isinstance(out, Rows) else None
             cb = np.asarray(cb, float).ravel()
             k = cb.size
-            Jc = sp.coo_matrix(Jb) if sp.issparse(Jb) else sp.coo_matrix(
-                np.asarray(Jb, float).reshape(k, idx.size))
-            if Jc.shape != (k, idx.size):
+            Jb = Jb if sp.issparse(Jb) else np.asarray(Jb, float).reshape(k, idx.size)
+            if Jb.shape != (k, idx.size):
                 raise ProblemError(f"fast constraint {name!r}: J must have shape "
-                                   f"{(k, idx.size)}; got {Jc.shape}")
-            rows.append(Jc.row + m), cols.append(idx[Jc.col]), vals.append(Jc.data)
+                                   f"{(k, idx.size)}; got {Jb.shape}")
+            if idx.size == X.size and np.array_equal(idx, np.arange(X.size)):
+                Js.append(sp.csc_matrix(Jb)[:, self.free])  # a binding on every variable
+            else:
+                Js.append(self._columns(Jb, idx))
             cs.append(cb)
             los.append(np.broadcast_to(np.asarray(lo, float), (k,)).ravel())
             his.append(np.broadcast_to(np.asarray(hi, float), (k,)).ravel())
+            keyed = keyed or kb is not None
+            keys.append(None if kb is None else np.asarray(kb, np.int64))
             blocks.append((name, m, m + k))
             m += k
-        J = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                          shape=(m, self.n))
+        if self._A_lin.shape[0]:
+            k = self._A_lin.shape[0]
+            Js.append(self._A_lin_f), cs.append(self._A_lin @ X)
+            los.append(self._lo_lin), his.append(self._hi_lin), keys.append(None)
+            blocks.append(("linear", m, m + k))
+            m += k
+        for name, e, idx, keep, lo, hi in self._generic_cons:
+            y = e.Eval(InitializeAutoDiff(X[idx]))
+            cb = ExtractValue(y).ravel()[keep]
+            k = cb.size
+            Js.append(self._columns(ExtractGradient(y)[keep], idx))
+            cs.append(cb), los.append(lo), his.append(hi), keys.append(None)
+            blocks.append((name, m, m + k))
+            m += k
         self.row_blocks = blocks
-        return np.concatenate(cs), J, np.concatenate(los), np.concatenate(his)
+        if not Js:
+            z = np.zeros(0)
+            return Rows(z, sp.csr_matrix((0, self.n)), z, z)
+        J = sp.vstack(Js, format="csr") if len(Js) > 1 else sp.csr_matrix(Js[0])
+        row_keys = None
+        if keyed:  # rows without keys of their own are named by their index
+            row_keys = np.concatenate([
+                kb if kb is not None else -1 - np.arange(a, b, dtype=np.int64)
+                for kb, (_, a, b) in zip(keys, blocks)])
+        return Rows(np.concatenate(cs), J, np.concatenate(los), np.concatenate(his), row_keys)

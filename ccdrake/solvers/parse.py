@@ -43,7 +43,8 @@ class ProgramMatrices:
     bounding-box rows, and lower / upper (n,) intersect the boxes per variable.
     generic_costs: (evaluator, idx); generic_constraints: (name, evaluator, idx, keep, lo, hi)
     with ``keep`` the rows that have a finite bound; fast: (description, idx) of the constraints
-    named in ``fast_descriptions``.
+    named in ``fast_descriptions``; fast_costs: (description, idx) of the costs named in
+    ``fast_cost_descriptions``.
     """
 
     n: int
@@ -61,12 +62,15 @@ class ProgramMatrices:
     generic_costs: list = field(default_factory=list)
     generic_constraints: list = field(default_factory=list)
     fast: list = field(default_factory=list)
+    fast_costs: list = field(default_factory=list)
 
 
-def parse_program(prog: MathematicalProgram, fast_descriptions=()) -> ProgramMatrices:
+def parse_program(prog: MathematicalProgram, fast_descriptions=(),
+                  fast_cost_descriptions=()) -> ProgramMatrices:
     """Read ``prog`` into a `ProgramMatrices` (see there); one pass over costs and constraints."""
     n = prog.num_vars()
     fast_descriptions = set(fast_descriptions)
+    fast_cost_descriptions = set(fast_cost_descriptions)
 
     def idx_of(b):
         return np.asarray(prog.FindDecisionVariableIndices(b.variables()), dtype=np.int64)
@@ -74,23 +78,33 @@ def parse_program(prog: MathematicalProgram, fast_descriptions=()) -> ProgramMat
     pr, pc, pv, hr, hc, hv = [], [], [], [], [], []
     q = np.zeros(n)
     const = 0.0
-    generic_costs = []
+    generic_costs, fast_costs = [], []
+    shared: dict = {}  # id of a QuadraticCost evaluator -> (Q, Q_psd, b, c), read once
     for b in prog.GetAllCosts():
         e, idx = b.evaluator(), idx_of(b)
         if isinstance(e, QuadraticCost):
-            Q = np.asarray(e.Q(), float)
-            Q = 0.5 * (Q + Q.T)
-            ii, jj = np.meshgrid(idx, idx, indexing="ij")
-            pr.append(ii.ravel()), pc.append(jj.ravel()), pv.append(Q.ravel())
-            if not e.is_convex():
-                w, V = np.linalg.eigh(Q)
-                Q = (V * np.maximum(w, 0.0)) @ V.T
-            hr.append(ii.ravel()), hc.append(jj.ravel()), hv.append(Q.ravel())
-            np.add.at(q, idx, np.asarray(e.b(), float).ravel())
-            const += float(e.c())
+            key = id(e)
+            if key not in shared:  # a cost bound to many variable sets (eq. 7's steps)
+                Q = np.asarray(e.Q(), float)
+                Q = 0.5 * (Q + Q.T)
+                Qh = Q
+                if not e.is_convex():
+                    w, V = np.linalg.eigh(Q)
+                    Qh = (V * np.maximum(w, 0.0)) @ V.T
+                shared[key] = (e, Q.ravel(), Qh.ravel(), np.asarray(e.b(), float).ravel(),
+                               float(e.c()))
+            _, Qv, Qhv, bv, cv = shared[key]
+            k = idx.size
+            ii, jj = np.repeat(idx, k), np.tile(idx, k)
+            pr.append(ii), pc.append(jj), pv.append(Qv)
+            hr.append(ii), hc.append(jj), hv.append(Qhv)
+            np.add.at(q, idx, bv)
+            const += cv
         elif isinstance(e, LinearCost):
             np.add.at(q, idx, np.asarray(e.a(), float).ravel())
             const += float(e.b())
+        elif e.get_description() in fast_cost_descriptions:
+            fast_costs.append((e.get_description(), idx))
         else:
             generic_costs.append((e, idx))
     P = sp.csr_matrix((_cat(pv, float), (_cat(pr, np.int64), _cat(pc, np.int64))), shape=(n, n))
@@ -137,4 +151,4 @@ def parse_program(prog: MathematicalProgram, fast_descriptions=()) -> ProgramMat
     return ProgramMatrices(n=n, P=P, P_psd=P_psd, q=q, const=const, A=A, lo=_cat(lo, float),
                            hi=_cat(hi, float), is_box=_cat(box, bool), lower=lower, upper=upper,
                            rows=rows, generic_costs=generic_costs, generic_constraints=generic,
-                           fast=fast)
+                           fast=fast, fast_costs=fast_costs)

@@ -86,6 +86,7 @@ from ccdrake.errors import ProblemError, SettingsError, SolverNotFound
 from ccdrake.settings import check_fields  # reliability hook
 from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.backends import QP_SOLVERS, make_backend
+from ccdrake.solvers.nlp import Rows
 from ccdrake.solvers.qp import QPProblem
 
 __all__ = [
@@ -127,15 +128,12 @@ class NlpModel(Protocol):
         ``value`` float, ``grad`` (n,), ``hess`` scipy.sparse (n, n) symmetric PSD model
         Hessian (exact for quadratic costs, a quasi-Newton model otherwise). Returning the
         same object on every call is allowed (and cheaper).
-    constraints(x) -> (c, J, lo, hi)
+    constraints(x) -> Rows or (c, J, lo, hi)
         Linearisation at x: after a step dx the rows mean ``lo <= c + J dx <= hi``; ``c``,
         ``lo``, ``hi`` (R,), ``J`` scipy.sparse (R, n). R may change between calls (collision
         rows come and go); rows with ``lo == hi`` are equalities, ``+-inf`` a missing side.
-
-    A model may also expose ``row_blocks`` (list of ``(name, start, stop)`` describing the rows
-    of its latest ``constraints`` call) for logging; the solver does not need it. It may expose
-    ``row_keys`` ((R,) int64 identifying each row of its latest ``constraints`` call across
-    calls), which lets the SQP warm-start the duals of a new linearisation.
+        A `ccdrake.solvers.nlp.Rows` may carry ``keys`` ((R,) int64 identifying each row
+        across calls), which lets the SQP warm-start the duals of a new linearisation.
     """
 
     n: int
@@ -233,8 +231,9 @@ class SQPSettings:
     """See ``steer_penalty``, in (0, 1). Default 0.1."""
     warm_duals: bool = False
     """Start the QP of a new linearisation from the duals the previous QP gave rows with the
-    same key (`NlpModel.row_keys`, when the model has them): the collision rows of
-    neighbouring iterates are mostly the same contacts. Default True."""
+    same key (`Rows.keys`, when the model gives them): the collision rows of
+    neighbouring iterates are mostly the same contacts. Default False (measured no gain on the
+    planner's families, benchmarks/README.md)."""
     stop_when_feasible: bool = False
     """End as CONVERGED at the first accepted iterate whose violation is within
     ``constraint_tol`` (the planner's intermediate stages). Default False."""
@@ -428,7 +427,8 @@ def _evaluate(model: NlpModel, x: np.ndarray, timings: dict[str, float]) -> _Poi
     t0 = time.perf_counter()
     f, g, H = model.cost(x)
     t1 = time.perf_counter()
-    c, J, lo, hi = model.constraints(x)
+    rows = model.constraints(x)
+    c, J, lo, hi = rows
     t2 = time.perf_counter()
     timings["cost"] += t1 - t0
     timings["constraints"] += t2 - t1
@@ -460,7 +460,7 @@ def _evaluate(model: NlpModel, x: np.ndarray, timings: dict[str, float]) -> _Poi
             and np.all(np.isfinite(J.data)) and np.all(np.isfinite(H.data))):
         return None
     l1, mx = _violation(c, lo, hi)
-    keys = getattr(model, "row_keys", None)
+    keys = rows.keys if isinstance(rows, Rows) else None
     keys = None if keys is None or np.shape(keys) != (R,) else np.asarray(keys, dtype=np.int64)
     return _Point(x=x, f=f, g=g, H=H, c=c, J=J, lo=lo, hi=hi, viol_l1=l1, viol_max=mx, keys=keys)
 
