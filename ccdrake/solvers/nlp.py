@@ -127,25 +127,44 @@ class ProgramNlp:
         self._fast_cons = [(d, fast_constraints[d], where[d]) for d in fast_constraints]
         self._fast_costs = [(d, fast_costs[d], idx) for d, idx in pm.fast_costs]
         self._generic_cons = pm.generic_constraints
-        lin = ~pm.is_box  # bounding boxes are the variable bounds
-        self._A_lin = pm.A[np.flatnonzero(lin)].tocsc()
-        self._A_lin_f = self._A_lin[:, self.free].tocsr()
-        self._lo_lin, self._hi_lin = pm.lo[lin], pm.hi[lin]
-        P = pm.P.tocsc()
-        Ph = pm.P_psd.tocsc()
-        self._P_ff = P[self.free][:, self.free].tocsc()
-        self._P_fx = P[self.free][:, self._fixed].tocsc()
-        self._P_xx = P[self._fixed][:, self._fixed].tocsc()
-        self._Ph_ff = Ph[self.free][:, self.free].tocsc()
-        self._q_f, self._q_x, self._const = pm.q[self.free], pm.q[self._fixed], pm.const
-        self._generic_costs = [(e, idx, _Bfgs(idx.size, generic_hessian_init))
-                               for e, idx in pm.generic_costs]
         # Position of every program variable in the model (-1: fixed), to map Jacobian columns.
         self._col = np.full(N, -1, dtype=np.int64)
         self._col[self.free] = np.arange(self.n)
         self._base = np.zeros(N)
         self._base[self._fixed] = self._x_fixed
+        lin = np.flatnonzero(~pm.is_box)  # bounding boxes are the variable bounds
+        self._A_lin = pm.A[lin].tocsc() if lin.size else sp.csc_matrix((0, N))
+        self._A_lin_f = self._columns(self._A_lin, np.arange(N)) if lin.size else \
+            sp.csr_matrix((0, self.n))
+        self._lo_lin, self._hi_lin = pm.lo[lin], pm.hi[lin]
+        # The quadratic part over the free variables: P_ff exactly, and the constant terms the
+        # fixed variables contribute (P_fx x_fixed to the gradient, their own value).
+        self._P_ff, Pfx_xf, val_xx = self._split_quadratic(pm.P)
+        self._Ph_ff = self._P_ff if pm.P_psd is pm.P else self._split_quadratic(pm.P_psd)[0]
+        self._q_f, self._q_x, self._const = pm.q[self.free], pm.q[self._fixed], pm.const
+        self._g_fixed = Pfx_xf
+        self._val_fixed = val_xx
+        self._linear = bool(self._q_f.any() or self._q_x.any() or self._const)
+        self._generic_costs = [(e, idx, _Bfgs(idx.size, generic_hessian_init))
+                               for e, idx in pm.generic_costs]
         self.row_blocks: list[tuple[str, int, int]] = []
+
+    def _split_quadratic(self, P: sp.spmatrix):
+        """(P_ff csc (n, n), P_fx x_fixed (n,), 0.5 x_fixed' P_xx x_fixed) of a symmetric P."""
+        Pc = P.tocoo()
+        ci, cj = self._col[Pc.row], self._col[Pc.col]
+        ff = (ci >= 0) & (cj >= 0)
+        P_ff = sp.csc_matrix((Pc.data[ff], (ci[ff], cj[ff])), shape=(self.n, self.n))
+        fx = (ci >= 0) & (cj < 0)
+        g = np.zeros(self.n)
+        np.add.at(g, ci[fx], Pc.data[fx] * self._base[Pc.col[fx]])
+        xx = (ci < 0) & (cj < 0)
+        k = self._fixed.size
+        pos = np.full(self._col.size, -1, dtype=np.int64)
+        pos[self._fixed] = np.arange(k)
+        P_xx = sp.csc_matrix((Pc.data[xx], (pos[Pc.row[xx]], pos[Pc.col[xx]])), shape=(k, k))
+        val = 0.5 * float(self._x_fixed @ (P_xx @ self._x_fixed))
+        return P_ff, g, val
 
     # --- variables
     def full(self, x: np.ndarray) -> np.ndarray:
@@ -169,14 +188,12 @@ class ProgramNlp:
     # --- NlpModel
     def cost(self, x: np.ndarray) -> tuple[float, np.ndarray, sp.spmatrix]:
         """Total cost of the program at x, its gradient and the PSD model Hessian."""
-        xf = self._x_fixed
-        Pfx = self._P_fx @ xf
+        Pfx = self._g_fixed
         grad = self._P_ff @ x + Pfx
-        val = (0.5 * float(x @ (self._P_ff @ x)) + float(x @ Pfx)
-               + 0.5 * float(xf @ (self._P_xx @ xf)))
-        if self._q_f.any() or self._q_x.any() or self._const:
+        val = 0.5 * float(x @ (self._P_ff @ x)) + float(x @ Pfx) + self._val_fixed
+        if self._linear:
             grad = grad + self._q_f
-            val += float(self._q_f @ x + self._q_x @ xf + self._const)
+            val += float(self._q_f @ x + self._q_x @ self._x_fixed + self._const)
         H = self._Ph_ff
         if not (self._fast_costs or self._generic_costs):
             return val, grad, H

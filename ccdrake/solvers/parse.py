@@ -75,31 +75,19 @@ def parse_program(prog: MathematicalProgram, fast_descriptions=(),
     def idx_of(b):
         return np.asarray(prog.FindDecisionVariableIndices(b.variables()), dtype=np.int64)
 
-    pr, pc, pv, hr, hc, hv = [], [], [], [], [], []
     q = np.zeros(n)
     const = 0.0
     generic_costs, fast_costs = [], []
-    shared: dict = {}  # id of a QuadraticCost evaluator -> (Q, Q_psd, b, c), read once
+    # QuadraticCost bindings grouped by evaluator (eq. 7's T - 1 steps share one), each group's
+    # Q, PSD part, b and c read once and its index sets stacked: one vectorised pass per group.
+    groups: dict = {}
     for b in prog.GetAllCosts():
         e, idx = b.evaluator(), idx_of(b)
         if isinstance(e, QuadraticCost):
-            key = id(e)
-            if key not in shared:  # a cost bound to many variable sets (eq. 7's steps)
-                Q = np.asarray(e.Q(), float)
-                Q = 0.5 * (Q + Q.T)
-                Qh = Q
-                if not e.is_convex():
-                    w, V = np.linalg.eigh(Q)
-                    Qh = (V * np.maximum(w, 0.0)) @ V.T
-                shared[key] = (e, Q.ravel(), Qh.ravel(), np.asarray(e.b(), float).ravel(),
-                               float(e.c()))
-            _, Qv, Qhv, bv, cv = shared[key]
-            k = idx.size
-            ii, jj = np.repeat(idx, k), np.tile(idx, k)
-            pr.append(ii), pc.append(jj), pv.append(Qv)
-            hr.append(ii), hc.append(jj), hv.append(Qhv)
-            np.add.at(q, idx, bv)
-            const += cv
+            g = groups.get(id(e))
+            if g is None:
+                g = groups[id(e)] = (e, [])  # e is kept alive, so its id is not reused
+            g[1].append(idx)
         elif isinstance(e, LinearCost):
             np.add.at(q, idx, np.asarray(e.a(), float).ravel())
             const += float(e.b())
@@ -107,11 +95,32 @@ def parse_program(prog: MathematicalProgram, fast_descriptions=(),
             fast_costs.append((e.get_description(), idx))
         else:
             generic_costs.append((e, idx))
-    P = sp.csr_matrix((_cat(pv, float), (_cat(pr, np.int64), _cat(pc, np.int64))), shape=(n, n))
+    pr, pc, pv, hv = [], [], [], []
+    convex = True
+    for e, idxs in groups.values():
+        Q = np.asarray(e.Q(), float)
+        Q = 0.5 * (Q + Q.T)
+        Qh = Q
+        if not e.is_convex():
+            w, V = np.linalg.eigh(Q)
+            Qh = (V * np.maximum(w, 0.0)) @ V.T
+            convex = False
+        I = np.stack(idxs)  # (B, k)
+        B, k = I.shape
+        pr.append(np.repeat(I, k, axis=1).ravel()), pc.append(np.tile(I, (1, k)).ravel())
+        pv.append(np.tile(Q.ravel(), B)), hv.append(np.tile(Qh.ravel(), B))
+        bv = np.asarray(e.b(), float).ravel()
+        if bv.any():
+            np.add.at(q, I.ravel(), np.tile(bv, B))
+        const += B * float(e.c())
+    rows_, cols_ = _cat(pr, np.int64), _cat(pc, np.int64)
+    P = sp.csr_matrix((_cat(pv, float), (rows_, cols_)), shape=(n, n))
     P.eliminate_zeros()
-    P_psd = sp.csr_matrix((_cat(hv, float), (_cat(hr, np.int64), _cat(hc, np.int64))),
-                          shape=(n, n))
-    P_psd.eliminate_zeros()
+    if convex:
+        P_psd = P
+    else:
+        P_psd = sp.csr_matrix((_cat(hv, float), (rows_, cols_)), shape=(n, n))
+        P_psd.eliminate_zeros()
 
     ar, ac, av, lo, hi, box = [], [], [], [], [], []
     rows: dict = {}
