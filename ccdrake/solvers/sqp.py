@@ -626,8 +626,72 @@ class Sqp:
         overrides the constructor's for this call. Bad model output raises ProblemError.
         """
         s = settings or self.settings
+        st = _Loop.start(model, x0, s)
+        backend = self._get_backend(s)
+        self._n_solves += 1
+        if s.dump_qps_to is not None:
+            os.makedirs(s.dump_qps_to, exist_ok=True)
+        while st.status is None:
+            if st.k >= s.max_iter:
+                st.finish(SqpStatus.ITERATION_LIMIT, f"{s.max_iter} QP solves")
+                break
+            problem, box, y0 = st.qp(s)  # the elastic QP of the trust region at x (same x: reused)
+            if s.dump_qps_to is not None:
+                problem.save(os.path.join(s.dump_qps_to,
+                                          f"sqp_qp_{self._n_solves:03d}_{st.k:04d}.npz"))
+            out = backend.solve(problem, st.lin.start, st.same, y0)
+            entry = st.after_qp(out, s)
+            if out.failed:
+                st.finish(SqpStatus.QP_FAILURE, f"QP backend {s.qp_solver!r} returned {out.status}")
+                st.record(entry, event="qp_failure")
+                break
+            dx = np.clip(out.x[st.lin.pos_dx], *box)
+            pred = st.predict(entry, dx)
+            if st.steer(entry, pred, s):  # the model keeps paying mu: grow mu, re-solve here
+                continue
+            inner_end = st.trial(entry, dx, pred, s)  # accept or shrink (Alg. 1 of TrajOpt)
+            st.record(entry)
+            if inner_end:
+                status, message, st.mu, st.r, entry["event"] = _end_of_inner_loop(
+                    inner_end, st.pt.viol_max, st.mu, st.r, s)
+                if status is not None:
+                    st.finish(status, message)
+            st.log_entry(entry, out)
+            if (callback is not None and st.status is None
+                    and callback({**entry, "x": st.x.copy()})):
+                st.finish(SqpStatus.STOPPED, "stopped by the callback")
+        return st.result(s)
+
+
+@dataclass
+class _Loop:
+    """The state of one `Sqp.solve`: the iterate and its evaluation, the penalty mu and trust
+    radius r, the QP of the current linearisation, counters, history and timings."""
+
+    model: NlpModel
+    lower: np.ndarray
+    upper: np.ndarray
+    x: np.ndarray
+    pt: _Point
+    mu: float
+    r: float
+    log: Callable
+    t_start: float
+    timings: dict
+    k: int = 0  # QP solves
+    n_evals: int = 1
+    status: SqpStatus | None = None
+    message: str = ""
+    lin: _Linearization | None = None  # the QP of the current linearisation (None: rebuild)
+    same: bool = False  # QP matrices unchanged since the previous QP (a retry at the same x)
+    duals: tuple | None = None  # (row keys, constraint-row duals) of the latest QP
+    linear_solver: str = ""
+    history: list = field(default_factory=list)
+    build_time: float = 0.0  # of the latest QP
+
+    @classmethod
+    def start(cls, model: NlpModel, x0, s: SQPSettings) -> _Loop:
         t_start = time.perf_counter()
-        log = logger.info if s.verbose else logger.debug
         lower, upper, x0 = _checked_start(model, x0)
         timings = {"qp": 0.0, "build": 0.0, "cost": 0.0, "constraints": 0.0, "total": 0.0}
         crossed = np.flatnonzero(lower > upper)
@@ -636,128 +700,122 @@ class Sqp:
         if pt is None:
             raise ProblemError("the model returned a non-finite cost, gradient, Hessian or "
                                "constraint value at the initial point")
-        backend = self._get_backend(s)
-        self._n_solves += 1
-        solve_no = self._n_solves
-        if s.dump_qps_to is not None:
-            os.makedirs(s.dump_qps_to, exist_ok=True)
-        mu, r = float(s.penalty), float(s.trust_radius)
-        history: list[dict[str, Any]] = []
-        n_evals, k = 1, 0
-        status: SqpStatus | None = None
-        message = ""
-        lin: _Linearization | None = None
-        same = False  # QP matrices unchanged since the previous QP (a retry at the same x)
-        duals = None  # (row keys, constraint-row duals) of the latest QP, for warm starts
-        linear_solver = ""
+        st = cls(model, lower, upper, x, pt, float(s.penalty), float(s.trust_radius),
+                 logger.info if s.verbose else logger.debug, t_start, timings)
         if crossed.size:
             i = int(crossed[0])
-            status = SqpStatus.INFEASIBLE
-            message = f"variable bounds cross: lower[{i}] = {lower[i]} > upper[{i}] = {upper[i]}"
-        while status is None:
-            if k >= s.max_iter:
-                status = SqpStatus.ITERATION_LIMIT
-                message = f"{s.max_iter} QP solves"
-                break
-            tb = time.perf_counter()
-            y0 = None
-            if lin is None:
-                lin = _Linearization(pt, s.slack_order, s.elastic, s.qp_margin)
-                same = False
-                if s.warm_duals and duals is not None and pt.keys is not None:
-                    y0 = _mapped_duals(duals, pt.keys, lin)
-            box_lo = np.maximum(lower - x, -r)
-            box_hi = np.minimum(upper - x, r)
-            problem = lin.problem(box_lo, box_hi, mu)
-            build_time = time.perf_counter() - tb
-            timings["build"] += build_time
-            if s.dump_qps_to is not None:
-                problem.save(os.path.join(s.dump_qps_to, f"sqp_qp_{solve_no:03d}_{k:04d}.npz"))
-            out = backend.solve(problem, lin.start, same, y0)
-            same = True
-            if out.y is not None and pt.keys is not None:
-                duals = (pt.keys, out.y[:lin.R].copy())
-            k += 1
-            timings["qp"] += out.time
-            linear_solver = out.linear_solver or linear_solver
-            entry = {"iter": k, "trust_radius": r, "penalty": mu, "qp_status": out.status,
-                     "qp_iterations": out.iterations, "qp_time": out.time,
-                     "build_time": build_time, "n_rows": lin.R, "eval_time": 0.0,
-                     "accepted": False, "predicted": np.nan, "actual": np.nan, "ratio": np.nan,
-                     "step_norm": 0.0, "event": ""}
-            if out.failed:
-                status = SqpStatus.QP_FAILURE
-                message = f"QP backend {s.qp_solver!r} returned {out.status}"
-                entry.update(merit=pt.f + mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max,
-                             event="qp_failure")
-                history.append(entry)
-                break
-            dx = np.clip(out.x[lin.pos_dx], box_lo, box_hi)
-            step = float(np.max(np.abs(dx), initial=0.0))
-            lin_c = pt.c + pt.J @ dx
-            model_viol, _ = _violation(lin_c, pt.lo, pt.hi)
-            phi0 = pt.f + mu * pt.viol_l1
-            model_phi = pt.f + float(pt.g @ dx + 0.5 * dx @ (pt.H @ dx)) + mu * model_viol
-            pred = phi0 - model_phi
-            ftol = s.cost_rtol * max(1.0, abs(pt.f))
-            hit = step >= _HIT * r
-            inner_end = ""
-            entry.update(predicted=pred, step_norm=step)
-            if (s.steer_penalty and not hit and pt.viol_max > s.constraint_tol
-                    and model_viol > s.steer_fraction * pt.viol_l1 and mu < s.max_penalty):
-                # The model keeps paying mu rather than moving: steer mu up, re-solve here.
-                mu = min(mu * s.penalty_growth, s.max_penalty)
-                entry.update(merit=pt.f + mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max,
-                             event="steer")
-                history.append(entry)
-                log("sqp %3d: steer mu -> %.0e (model keeps %.2e of %.2e)", k, mu,
-                    model_viol, pt.viol_l1)
-                continue
-            if pred <= ftol and not hit:
-                inner_end = "stationary"
-            elif pred <= 1e-14 * max(1.0, abs(phi0)):
-                inner_end = "stationary"  # no predicted progress even at the trust region
-            else:
-                te = time.perf_counter()
-                trial = _evaluate(model, x + dx, timings)
-                entry["eval_time"] = time.perf_counter() - te
-                n_evals += 1
-                phi1 = trial.f + mu * trial.viol_l1 if trial is not None else np.inf
-                actual = phi0 - phi1
-                ratio = actual / pred
-                entry.update(actual=actual, ratio=ratio)
-                if ratio >= s.accept_ratio:
-                    entry["accepted"] = True
-                    x, pt, lin = trial.x, trial, None
-                    feasible = pt.viol_max <= s.constraint_tol
-                    if ratio >= s.grow_ratio and hit:
-                        r = min(r * s.grow, s.max_trust_radius)
-                    if s.stop_when_feasible and feasible:
-                        inner_end = "feasible"
-                    elif not hit and (step <= s.step_tol or abs(actual) <= ftol):
-                        inner_end = "small_step" if step <= s.step_tol else "small_change"
-                else:
-                    r *= s.shrink
-                    if r < s.min_trust_radius:
-                        inner_end = "collapsed"
-            entry.update(merit=pt.f + mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max)
-            if inner_end:
-                status, message, mu, r, entry["event"] = _end_of_inner_loop(
-                    inner_end, pt.viol_max, mu, r, s)
-            history.append(entry)
-            log("sqp %3d: merit %.6e cost %.6e viol %.2e step %.2e r %.2e mu %.0e ratio %.3f "
-                "qp %s/%d %s", k, entry["merit"], entry["cost"], entry["violation"], step,
-                entry["trust_radius"], entry["penalty"], entry["ratio"], out.status,
-                out.iterations, entry["event"])
-            if (callback is not None and status is None
-                    and callback({**entry, "x": x.copy()})):
-                status = SqpStatus.STOPPED
-                message = "stopped by the callback"
-        timings["total"] = time.perf_counter() - t_start
-        res = SqpResult(x=x, status=status, cost=pt.f, violation=pt.viol_max, iterations=k,
-                        n_evals=n_evals, history=history, timings=timings, penalty=mu,
-                        trust_radius=r, message=message, linear_solver=linear_solver,
+            st.finish(SqpStatus.INFEASIBLE, f"variable bounds cross: lower[{i}] = {lower[i]} > "
+                                            f"upper[{i}] = {upper[i]}")
+        return st
+
+    def finish(self, status: SqpStatus, message: str) -> None:
+        self.status, self.message = status, message
+
+    def qp(self, s: SQPSettings):
+        """The QP at x for the current r and mu: (QPProblem, (box_lo, box_hi), dual start)."""
+        tb = time.perf_counter()
+        y0 = None
+        if self.lin is None:
+            self.lin = _Linearization(self.pt, s.slack_order, s.elastic, s.qp_margin)
+            self.same = False
+            if s.warm_duals and self.duals is not None and self.pt.keys is not None:
+                y0 = _mapped_duals(self.duals, self.pt.keys, self.lin)
+        box_lo = np.maximum(self.lower - self.x, -self.r)
+        box_hi = np.minimum(self.upper - self.x, self.r)
+        problem = self.lin.problem(box_lo, box_hi, self.mu)
+        self.build_time = time.perf_counter() - tb
+        self.timings["build"] += self.build_time
+        return problem, (box_lo, box_hi), y0
+
+    def after_qp(self, out, s: SQPSettings) -> dict:
+        """Book-keeping after a QP solve; the history entry of this trial."""
+        self.same = True
+        if out.y is not None and self.pt.keys is not None:
+            self.duals = (self.pt.keys, out.y[:self.lin.R].copy())
+        self.k += 1
+        self.timings["qp"] += out.time
+        self.linear_solver = out.linear_solver or self.linear_solver
+        return {"iter": self.k, "trust_radius": self.r, "penalty": self.mu,
+                "qp_status": out.status, "qp_iterations": out.iterations, "qp_time": out.time,
+                "build_time": self.build_time, "n_rows": self.lin.R, "eval_time": 0.0,
+                "accepted": False, "predicted": np.nan, "actual": np.nan, "ratio": np.nan,
+                "step_norm": 0.0, "event": ""}
+
+    def record(self, entry: dict, event: str | None = None) -> None:
+        pt = self.pt
+        entry.update(merit=pt.f + self.mu * pt.viol_l1, cost=pt.f, violation=pt.viol_max)
+        if event is not None:
+            entry["event"] = event
+        self.history.append(entry)
+
+    def predict(self, entry: dict, dx: np.ndarray):
+        """The model's view of step dx: (linearised violation l1, merit at x, predicted merit
+        reduction, |dx|_inf, whether it reached the trust region)."""
+        pt = self.pt
+        step = float(np.max(np.abs(dx), initial=0.0))
+        model_viol, _ = _violation(pt.c + pt.J @ dx, pt.lo, pt.hi)
+        phi0 = pt.f + self.mu * pt.viol_l1
+        model_phi = pt.f + float(pt.g @ dx + 0.5 * dx @ (pt.H @ dx)) + self.mu * model_viol
+        entry.update(predicted=phi0 - model_phi, step_norm=step)
+        return model_viol, phi0, phi0 - model_phi, step, step >= _HIT * self.r
+
+    def steer(self, entry: dict, pred, s: SQPSettings) -> bool:
+        """Penalty steering (module docstring): a QP step inside the trust region that keeps
+        most of the linearised violation grows mu at once; True when it did."""
+        model_viol, _, _, _, hit = pred
+        if (s.steer_penalty and not hit and self.pt.viol_max > s.constraint_tol
+                and model_viol > s.steer_fraction * self.pt.viol_l1 and self.mu < s.max_penalty):
+            self.mu = min(self.mu * s.penalty_growth, s.max_penalty)
+            self.record(entry, event="steer")
+            self.log("sqp %3d: steer mu -> %.0e (model keeps %.2e of %.2e)", self.k, self.mu,
+                     model_viol, self.pt.viol_l1)
+            return True
+        return False
+
+    def trial(self, entry: dict, dx: np.ndarray, pred, s: SQPSettings) -> str:
+        """Evaluate x + dx and accept it (ratio test) or shrink r; the reason an inner loop
+        ends ("" while it goes on)."""
+        pt = self.pt
+        _, phi0, pred, step, hit = pred
+        ftol = s.cost_rtol * max(1.0, abs(pt.f))
+        if pred <= ftol and not hit:
+            return "stationary"
+        if pred <= 1e-14 * max(1.0, abs(phi0)):
+            return "stationary"  # no predicted progress even at the trust region
+        te = time.perf_counter()
+        trial = _evaluate(self.model, self.x + dx, self.timings)
+        entry["eval_time"] = time.perf_counter() - te
+        self.n_evals += 1
+        phi1 = trial.f + self.mu * trial.viol_l1 if trial is not None else np.inf
+        actual = phi0 - phi1
+        ratio = actual / pred
+        entry.update(actual=actual, ratio=ratio)
+        if ratio < s.accept_ratio:
+            self.r *= s.shrink
+            return "collapsed" if self.r < s.min_trust_radius else ""
+        entry["accepted"] = True
+        self.x, self.pt, self.lin = trial.x, trial, None
+        if ratio >= s.grow_ratio and hit:
+            self.r = min(self.r * s.grow, s.max_trust_radius)
+        if s.stop_when_feasible and self.pt.viol_max <= s.constraint_tol:
+            return "feasible"
+        if not hit and (step <= s.step_tol or abs(actual) <= ftol):
+            return "small_step" if step <= s.step_tol else "small_change"
+        return ""
+
+    def log_entry(self, entry: dict, out) -> None:
+        self.log("sqp %3d: merit %.6e cost %.6e viol %.2e step %.2e r %.2e mu %.0e ratio %.3f "
+                 "qp %s/%d %s", self.k, entry["merit"], entry["cost"], entry["violation"],
+                 entry["step_norm"], entry["trust_radius"], entry["penalty"], entry["ratio"],
+                 out.status, out.iterations, entry["event"])
+
+    def result(self, s: SQPSettings) -> SqpResult:
+        self.timings["total"] = time.perf_counter() - self.t_start
+        res = SqpResult(x=self.x, status=self.status, cost=self.pt.f, violation=self.pt.viol_max,
+                        iterations=self.k, n_evals=self.n_evals, history=self.history,
+                        timings=self.timings, penalty=self.mu, trust_radius=self.r,
+                        message=self.message, linear_solver=self.linear_solver,
                         constraint_tol=s.constraint_tol)
-        log("sqp: %s after %d QPs (%s): cost %.6e violation %.2e", status.value, k, message,
-            res.cost, res.violation)
+        self.log("sqp: %s after %d QPs (%s): cost %.6e violation %.2e", self.status.value,
+                 self.k, self.message, res.cost, res.violation)
         return res
