@@ -31,7 +31,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ccdrake.errors import ProblemError
+from ccdrake.errors import ProblemError, SettingsError
+from ccdrake.settings import check_fields
 from ccdrake.scenes.model import (
     GoalRegion,
     GoalSet,
@@ -75,6 +76,13 @@ class GoalMargins:
     position: float = 5e-4
     angle: float = 2e-3
     joint: float = 1e-4
+
+    def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
+        for k in ("position", "angle", "joint"):
+            v = getattr(self, k)
+            if not (np.isfinite(v) and v >= 0):
+                raise SettingsError(f"GoalMargins.{k} must be a finite number >= 0; got {v!r}")
 
 
 # ----------------------------------------------------------------------------- rotations

@@ -30,7 +30,7 @@ import numpy as np
 from ccdrake import interrupt
 from ccdrake.collision import CollisionModel, CollisionSettings
 from ccdrake.discretization import joint_levers, step_limits, waypoint_count
-from ccdrake.environment import INTERPOLATED, Environment
+from ccdrake.environment import Environment
 from ccdrake.errors import ProblemError, SettingsError, SolverNotFound
 from ccdrake.geometry.decompose import DecompositionSettings, decompose_scene
 from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping, front_alpha

@@ -40,6 +40,7 @@ from scipy.linalg import cho_factor, cho_solve
 
 from ccdrake.bench.methods import SOLVED, MethodResult, apply_overrides
 from ccdrake.errors import ProblemError, SettingsError
+from ccdrake.settings import check_fields
 
 
 @dataclass(frozen=True)
@@ -66,6 +67,7 @@ class ChompSettings:
     segments: bool = True
 
     def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
         if int(self.waypoints) < 3:
             raise SettingsError(f"ChompSettings.waypoints must be >= 3; got {self.waypoints!r}")
         for k in ("epsilon", "obstacle_weight", "eta", "max_step"):

@@ -15,7 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ccdrake.errors import SettingsError
 from ccdrake.scenes.model import GoalRegion, PoseGoal
+from ccdrake.settings import check_fields
 
 
 @dataclass(frozen=True)
@@ -29,6 +31,13 @@ class JudgeSettings:
 
     start_tol: float = 1e-6
     goal_tol: float = 1e-4
+
+    def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
+        for k in ("start_tol", "goal_tol"):
+            v = getattr(self, k)
+            if not (v > 0 and v != float("inf")):
+                raise SettingsError(f"JudgeSettings.{k} must be a finite number > 0; got {v!r}")
 
 
 def _end_error(scene, q, target) -> float:

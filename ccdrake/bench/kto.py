@@ -25,6 +25,7 @@ import numpy as np
 
 from ccdrake.bench.methods import SOLVED, MethodResult, apply_overrides
 from ccdrake.errors import SettingsError
+from ccdrake.settings import check_fields
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,7 @@ class KtoSettings:
     snap_tolerance: float = 1e-4
 
     def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
         att = tuple(tuple(int(v) for v in a) for a in self.attempts)
         if not att or any(len(a) != 2 or a[0] < self.spline_order or a[1] < 2 for a in att):
             raise SettingsError(

@@ -40,6 +40,7 @@ import numpy as np
 
 from ccdrake.bench.methods import SOLVED, MethodResult, apply_overrides
 from ccdrake.errors import SettingsError, SolverNotFound
+from ccdrake.settings import check_fields
 
 #: Geometric planners of OMPL 2.0's wheel (those present are offered).
 GEOMETRIC_PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "SORRTstar", "KPIECE1",
@@ -92,6 +93,7 @@ class OmplSettings:
     output_step: float = 0.02
 
     def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
         for k in ("edge_step", "coarse_joint_step", "output_step"):
             if not (getattr(self, k) > 0):
                 raise SettingsError(f"OmplSettings.{k} must be > 0; got {getattr(self, k)!r}")

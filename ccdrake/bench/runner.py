@@ -39,6 +39,7 @@ from pathlib import Path
 from ccdrake.bench.methods import MethodResult, family_of, get_method, settings_dict
 from ccdrake.bench.suites import Problem, load_suites, unpack_scene
 from ccdrake.errors import ProblemError, SettingsError
+from ccdrake.settings import check_fields
 
 log = logging.getLogger(__name__)
 
@@ -78,6 +79,7 @@ class BenchSettings:
     progress: bool | None = None
 
     def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
         if not (self.timeout > 0):
             raise SettingsError(f"BenchSettings.timeout must be > 0 s; got {self.timeout!r}")
         if int(self.repeats) < 1:

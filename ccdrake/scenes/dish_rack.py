@@ -57,6 +57,7 @@ from ccdrake.scenes.model import (
 )
 from ccdrake.scenes.registry import register_generator
 from ccdrake.scenes.tool_extraction import FINGERS, HAND, NOMINAL_Q
+from ccdrake.settings import check_fields
 
 log = logging.getLogger(__name__)
 
@@ -134,6 +135,7 @@ class DishRackParams:
     max_redraws: int = 20
 
     def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
             if isinstance(v, tuple):

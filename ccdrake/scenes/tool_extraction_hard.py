@@ -43,6 +43,7 @@ from ccdrake.scenes.ik import track_hand_ik
 from ccdrake.scenes.model import AttachedObject, Box, Obstacle, Scene
 from ccdrake.scenes.registry import register_generator
 from ccdrake.scenes.tool_extraction import FINGERS, HAND, NOMINAL_Q
+from ccdrake.settings import check_fields
 
 log = logging.getLogger(__name__)
 
@@ -106,6 +107,7 @@ class HardExtractionParams:
     max_redraws: int = 20
 
     def __post_init__(self) -> None:
+        check_fields(self)  # every field against its type (ccdrake.settings)
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
             if f.name in _RANGES:
