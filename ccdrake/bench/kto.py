@@ -49,7 +49,7 @@ class KtoSettings:
         within this of them (SNOPT meets the equality constraints to its tolerance), rad [1e-4].
     """
 
-    attempts: tuple = ((12, 50), (16, 100), (24, 200))
+    attempts: tuple[tuple[int, int], ...] = ((12, 50), (16, 100), (24, 200))
     spline_order: int = 4
     min_distance: float | None = None
     influence_distance: float = 0.05
