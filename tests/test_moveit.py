@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import copy
-import importlib.util
 import os
 from pathlib import Path
 
@@ -18,8 +17,6 @@ from ccdrake.scenes.yaml_io import make_pose, matrix_to_quaternion, rpy_to_matri
 
 START = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
 GOAL = [0.45, 0.2, 0.19, -1.9, -0.38, 2.3, -0.19]
-HAS_ROBOTS = importlib.util.find_spec("ccdrake.robots.franka") is not None
-HAS_VALIDATE = importlib.util.find_spec("ccdrake.validation") is not None
 
 
 def mbm_dir() -> Path | None:
@@ -306,7 +303,6 @@ def test_attached_box_in_link_frame_and_in_world_frame_agree(tmp_path):
     np.testing.assert_allclose(back.attached.pose, X_LO, atol=1e-12)
 
 
-@pytest.mark.skipif(not HAS_ROBOTS, reason="ccdrake.robots not available yet")
 def test_numpy_forward_kinematics_matches_the_robot_model():
     from ccdrake.robots import build_robot
 
@@ -586,7 +582,6 @@ def _validator_counts(problems):
 
 
 @needs_mbm
-@pytest.mark.skipif(not (HAS_ROBOTS and HAS_VALIDATE), reason="ccdrake.validation not available yet")
 def test_validator_accepts_motionbenchmaker_states():
     """Counts the MBM starts and goals our validator accepts (README: report, do not drop)."""
     import dataclasses

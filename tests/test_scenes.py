@@ -38,8 +38,6 @@ BASE = {
     ],
 }
 
-HAS_ROBOTS = importlib.util.find_spec("ccdrake.robots.franka") is not None
-HAS_VALIDATE = importlib.util.find_spec("ccdrake.validation") is not None
 
 
 def write(tmp_path, data, name="bad.yaml"):
@@ -384,7 +382,6 @@ def test_relative_mesh_without_a_file_is_rejected(tmp_path, monkeypatch):
         mut.scene_from_dict(d, source="result.json")
 
 
-@pytest.mark.skipif(not HAS_ROBOTS, reason="ccdrake.robots not available yet")
 def test_start_and_goal_outside_joint_limits(tmp_path):
     d = copy.deepcopy(BASE)
     d["start"][3] = 0.5  # joint 4 must be in [-3.0718, -0.0698]
@@ -401,7 +398,6 @@ def test_start_and_goal_outside_joint_limits(tmp_path):
     assert mut.load(path, check_states=False).start[3] == 0.5
 
 
-@pytest.mark.skipif(not HAS_VALIDATE, reason="ccdrake.validation not available yet")
 def test_start_in_collision_names_the_bodies(tmp_path):
     d = copy.deepcopy(BASE)
     # A sphere around the hand at the start (the "ready" pose: hand TCP near (0.31, 0, 0.49)).
@@ -421,9 +417,6 @@ def test_start_in_collision_names_the_bodies(tmp_path):
     assert "key 'goal'" not in str(exc.value)
 
 
-@pytest.mark.skipif(
-    not (HAS_ROBOTS and HAS_VALIDATE), reason="robot model / validator not available yet"
-)
 @pytest.mark.parametrize("name", ["franka_slot", "franka_wedge", "car_corridor"])
 def test_shipped_examples_pass_the_state_checks(name):
     assert mut.state_problems(mut.load(name, check_states=False)) == []

@@ -111,10 +111,6 @@ def _box_corners(half: np.ndarray) -> np.ndarray:
     return signs * half
 
 
-def _placed(points: np.ndarray, X: np.ndarray) -> np.ndarray:
-    return points @ X[:3, :3].T + X[:3, 3]
-
-
 def drake_shapes(shape, name: str, resolve=lambda p: Path(p)) -> DrakeShapes:
     """Drake pieces of a scene-model shape (Box, Cylinder, Sphere, MeshShape), object frame.
 
