@@ -67,6 +67,8 @@ def _add_decompose(p: argparse.ArgumentParser) -> None:
                    help="push every CoACD piece's faces outward by M metres (default 0)")
     p.add_argument("--tol", type=float, default=1e-9, metavar="M",
                    help="pieces within M metres intersect, for the graph (default 1e-9)")
+    p.add_argument("--leaf-condition", choices=("nerve", "contractible", "paper"),
+                   default="nerve", help="Condition 1 of Algorithm 1 (default nerve)")
     p.add_argument("--no-cache", action="store_true",
                    help="always run CoACD; do not read or write the decomposition cache")
     p.add_argument("--cache-dir", metavar="DIR",
@@ -87,7 +89,7 @@ def _run_decompose(args: argparse.Namespace) -> int:
     objects = decompose_mesh(args.mesh, settings, args.cache_dir, use_cache=not args.no_cache,
                              scale=args.scale)
     elapsed = time.perf_counter() - t0
-    seq = leaf_sequence(objects, tol=args.tol)
+    seq = leaf_sequence(objects, tol=args.tol, leaf_condition=args.leaf_condition)
     print(format_decomposition(args.mesh, objects, seq, elapsed))
     if args.out:
         paths = write_obj(objects, args.out)
@@ -108,7 +110,8 @@ def format_decomposition(mesh: str, objects, seq, seconds: float) -> str:
     lines += ["", f"intersection graph ({len(seq.edges)} edge(s)):", f"  {edges}"]
     lines += ["", f"initial set V_init ({len(seq.initial)}): "
               + (", ".join(str(i) for i in seq.initial) or "(empty)")]
-    lines.append(f"leaf sets ({len(seq.leaf_sets)}), glued in this order, piece <- parent:")
+    lines.append(f"leaf sets ({len(seq.leaf_sets)}, {seq.leaf_condition} condition), glued in "
+                 "this order, piece <- parent:")
     if not seq.leaf_sets:
         lines.append("  (none)")
     for k, leaf in enumerate(seq.leaf_sets):

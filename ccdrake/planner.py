@@ -38,7 +38,7 @@ from ccdrake.goals import GoalMargins
 from ccdrake.program import PathProblem
 from ccdrake.result import PlanStatus, Result, StageRecord
 from ccdrake.scenes.model import GoalRegion, Scene
-from ccdrake.sequence import leaf_sequence
+from ccdrake.sequence import LEAF_CONDITIONS, leaf_sequence
 from ccdrake.settings import check_fields, settings_from_dict
 from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.sqp import Sqp, SQPSettings, SqpStatus
@@ -70,6 +70,10 @@ class PlanSettings:
     shaping : "exponential" (eq. 6) or "linear" [exponential].
     eta : exponential shaping factor, 1/m [20].
     max_leaf_set_size : cap on objects per leaf set (paper's remark on Lines 7-11) [None].
+    leaf_condition : Condition 1 of Algorithm 1 (`ccdrake.sequence`): "nerve" (an object joins
+        when the nerve of its intersections with the environment is a cone on its parent, so
+        boxes overlapping at joints and CoACD pieces sharing faces are no holes), "paper"
+        (exactly one intersection), or "contractible" (any collapsible nerve) [nerve].
     graph_tolerance : touching tolerance of the intersection graph, m (1e-4 suits CoACD pieces,
         which can miss each other by micrometres) [1e-6].
     midpoints : impose the constraint also halfway between waypoints [True].
@@ -118,6 +122,7 @@ class PlanSettings:
     shaping: str = "exponential"
     eta: float = 20.0
     max_leaf_set_size: int | None = None
+    leaf_condition: str = "nerve"
     graph_tolerance: float = 1e-6
     midpoints: bool = True
     end_ramp: int = 3
@@ -144,7 +149,8 @@ class PlanSettings:
 
     _LABEL = "planner"  # "unknown planner setting ..."
     _ALLOW_INF = ("time_limit",)  # no time budget
-    _CHOICES = {"alpha_schedule": ("front", "uniform"), "shaping": ("exponential", "linear")}
+    _CHOICES = {"alpha_schedule": ("front", "uniform"), "shaping": ("exponential", "linear"),
+                "leaf_condition": LEAF_CONDITIONS}
 
     def __post_init__(self) -> None:
         check_fields(self)  # every field against its annotation (ccdrake.settings)
@@ -353,7 +359,8 @@ class _Planner:
         self.clock.add("decomposition", time.perf_counter() - t)
         t = time.perf_counter()
         if s.interpolation:
-            seq = leaf_sequence(objects, max_leaf_set_size=s.max_leaf_set_size, tol=s.graph_tolerance)
+            seq = leaf_sequence(objects, max_leaf_set_size=s.max_leaf_set_size,
+                                tol=s.graph_tolerance, leaf_condition=s.leaf_condition)
         else:
             seq = None
         self.clock.add("sequencing", time.perf_counter() - t)

@@ -74,3 +74,32 @@ def make_path_qp(T: int = 32, n: int = 7, n_collision: int = 100, seed: int = 0,
     A = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
                       shape=(m, N))
     return QPProblem(P=P, q=q, A=A, l=np.concatenate(lo), u=np.concatenate(hi))
+
+
+def voxel_mesh(filled, pitch: float):
+    """Watertight surface of a boolean voxel grid (cells ``pitch`` wide, the grid's corner at the
+    origin) as a trimesh: one quad per face between a filled and an empty cell."""
+    import trimesh
+
+    grid = np.pad(np.asarray(filled, bool), 1)
+    verts: dict[tuple, int] = {}
+    faces = []
+    for ax in range(3):
+        u, v = (a for a in range(3) if a != ax)
+        step = np.diff(grid.astype(np.int8), axis=ax)  # +1: empty -> filled along ax
+        for sign in (1, -1):
+            for idx in np.argwhere(step == sign):
+                base = idx.copy()
+                base[ax] += 1
+                quad = []
+                for du, dv in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                    p = base.copy()
+                    p[u] += du
+                    p[v] += dv
+                    quad.append(verts.setdefault(tuple(p), len(verts)))
+                a, b, c, d = quad
+                faces += [(a, b, c), (a, c, d)] if sign == -1 else [(a, c, b), (a, d, c)]
+    V = (np.array(sorted(verts, key=verts.get), float) - 1) * pitch
+    mesh = trimesh.Trimesh(V, np.array(faces), process=True)
+    trimesh.repair.fix_normals(mesh)
+    return mesh

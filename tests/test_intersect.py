@@ -12,7 +12,7 @@ from scipy.spatial.transform import Rotation
 
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.geometry import ConvexObject, intersects, polytope_distance
-from ccdrake.geometry.intersect import intersection_graph, penetration_lp
+from ccdrake.geometry.intersect import common_point_depths, intersection_graph, penetration_lp
 from problems import box
 
 HYP = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -205,6 +205,35 @@ def test_graph_small_inputs_and_tol():
 
 
 # -------------------------------------------------------------------------------- misuse
+def test_common_point_depths_match_exact_boxes_and_pair_lp():
+    """Axis-aligned boxes: the common part of a subset is the box [max lo, min hi], whose depth
+    in the plane metric is half its smallest extent (negative when empty); an exact reference.
+    Rotated boxes: the stacked LP equals one LP per pair (penetration_lp)."""
+    rng = np.random.default_rng(3)
+    lo = rng.uniform(0, 2, (30, 3))
+    hi = lo + rng.uniform(0.3, 1.5, (30, 3))
+    boxes = [box(a, b) for a, b in zip(lo, hi, strict=True)]
+    subsets = [rng.choice(30, size=rng.integers(1, 6), replace=False) for _ in range(600)]
+    got = common_point_depths(boxes, subsets)  # more than one stacked LP (256 per LP)
+    want = [(hi[t].min(axis=0) - lo[t].max(axis=0)).min() / 2 for t in subsets]
+    np.testing.assert_allclose(got, want, atol=1e-9)
+    assert (got > 0).any() and (got < 0).any()
+    rot = [box(-h, h, Rotation.random(random_state=k).as_matrix()).transformed(
+        np.eye(3), rng.uniform(0, 1.2, 3)) for k, h in enumerate(rng.uniform(0.2, 0.6, (8, 3)))]
+    pairs = list(itertools.combinations(range(8), 2))
+    got = common_point_depths(rot, pairs)
+    np.testing.assert_allclose(got, [penetration_lp(rot[i], rot[j]) for i, j in pairs],
+                               atol=1e-8)
+    # touching counts: three unit cubes sharing one corner point have depth 0
+    corner = [box(np.array(o), np.array(o) + 1) for o in ((0, 0, 0), (-1, -1, 0), (0, -1, -1))]
+    assert abs(common_point_depths(corner, [(0, 1, 2)])[0]) < 1e-9
+    assert common_point_depths(corner, []).shape == (0,)
+    with pytest.raises(ProblemError, match=r"subsets\[1\] is empty"):
+        common_point_depths(corner, [(0,), ()])
+    with pytest.raises(ProblemError, match=r"subsets\[0\] = \[0, 3\] has an index outside"):
+        common_point_depths(corner, [(0, 3)])
+
+
 def test_misuse_raises():
     with pytest.raises(ProblemError, match="b must be a ConvexObject; got ndarray"):
         intersects(UNIT, np.zeros((8, 3)))

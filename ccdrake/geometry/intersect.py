@@ -21,6 +21,14 @@ over all pairs at once:
    point a vertex, or both on edges).
 
 ``penetration_lp`` is an independent linear-programming reference (HiGHS) used in tests.
+
+Common points of more than two objects (the nerve of Condition 1, ``ccdrake.sequence``) are
+decided by ``common_point_depths``: one LP per subset, many subsets stacked into one
+block-diagonal LP. Its tolerance reads in the planes: a subset *has a common point within tol*
+iff some point violates no face plane of any member by more than ``tol``, i.e. the members'
+plane dilations by ``tol`` meet. For a pair within Euclidean distance ``d`` that holds at
+``tol = d / 2`` (the midpoint of the closest points), so every edge of the intersection graph
+passes it; the plane dilation is convex, so Helly's theorem holds for it exactly.
 """
 
 from __future__ import annotations
@@ -30,6 +38,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import sparse
 from scipy.optimize import linprog
 
 from ccdrake.errors import ProblemError, SettingsError
@@ -39,8 +48,10 @@ log = logging.getLogger(__name__)
 
 _PAIR_CHUNK_ELEMS = 2_000_000  # bounds the (pairs, features, features) temporaries, in doubles
 _SEG_CHUNK = 1_000_000  # segment pairs per block in the distance kernel
+_LP_BLOCKS = 256  # subsets per stacked LP in common_point_depths
 
 __all__ = [
+    "common_point_depths",
     "intersection_graph",
     "intersects",
     "penetration_lp",
@@ -128,6 +139,81 @@ def penetration_lp(a: ConvexObject, b: ConvexObject) -> float:
     if res.status != 0:  # pragma: no cover - bounded, feasible by construction
         raise ProblemError(f"penetration LP failed for {a!r} and {b!r}: {res.message}")
     return float(res.x[3])
+
+
+def common_point_depths(
+    objects: Sequence[ConvexObject], subsets: Sequence[Sequence[int]]
+) -> np.ndarray:
+    """Depth of the deepest common point of each subset of ``objects``, metres: (len(subsets),).
+
+    For a subset ``tau`` (indices into ``objects``), ``s*(tau) = max s`` subject to
+    ``N_i x + s <= b_i`` for every member ``i`` (unit face normals): ``s* > 0`` iff the members'
+    interiors share a point, ``s* = 0`` when they only touch, ``s* < 0`` when they share none;
+    ``s* >= -tol`` is "a common point within tol" (module docstring). For one object it is its
+    plane inradius, for two the ``penetration_lp`` value.
+
+    Vectorized over subsets: independent LPs share no variable, so up to ``_LP_BLOCKS`` of them
+    are stacked into one block-diagonal LP whose objective is the sum of their ``s`` (maximising
+    the sum maximises every block). Each block is centred on its members' vertex means. HiGHS's
+    feasibility tolerances are 1e-10 (absolute, so about 1e-10 m): well below any touching
+    tolerance in use (1e-9 m and up), but do not decide exact contact at tol = 0 with it.
+    """
+    objects = list(objects)
+    for k, o in enumerate(objects):
+        _check_object(o, f"objects[{k}]")
+    subs = [np.asarray(t, dtype=np.int64).ravel() for t in subsets]
+    n = len(objects)
+    for k, t in enumerate(subs):
+        if t.size == 0:
+            raise ProblemError(f"subsets[{k}] is empty; a common point needs at least one object")
+        if t.min() < 0 or t.max() >= n:
+            raise ProblemError(f"subsets[{k}] = {t.tolist()} has an index outside [0, {n})")
+    out = np.empty(len(subs))
+    if not subs:
+        return out
+    counts = np.array([o.normals.shape[0] for o in objects], dtype=np.int64)
+    first = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    normals = np.vstack([o.normals for o in objects])
+    offsets = np.concatenate([o.offsets for o in objects])
+    centres = np.array([o.vertices.mean(axis=0) for o in objects])
+    for s0 in range(0, len(subs), _LP_BLOCKS):
+        out[s0 : s0 + _LP_BLOCKS] = _stacked_lp(
+            subs[s0 : s0 + _LP_BLOCKS], counts, first, normals, offsets, centres
+        )
+    return out
+
+
+def _stacked_lp(subs, counts, first, normals, offsets, centres) -> np.ndarray:
+    """One block-diagonal LP for the subsets ``subs``: each block's ``s*`` (see above)."""
+    K = len(subs)
+    sizes = np.array([t.size for t in subs], dtype=np.int64)
+    members = np.concatenate(subs)
+    block = np.repeat(np.arange(K), sizes)
+    centre = np.zeros((K, 3))
+    np.add.at(centre, block, centres[members])
+    centre /= sizes[:, None]
+    pc = counts[members]  # planes per member
+    start = np.concatenate([[0], np.cumsum(pc)[:-1]])
+    plane = np.repeat(first[members] - start, pc) + np.arange(pc.sum())
+    row_block = np.repeat(block, pc)
+    N = normals[plane]
+    b = offsets[plane] - np.einsum("rc,rc->r", N, centre[row_block])
+    m = plane.size
+    rows = np.repeat(np.arange(m), 4)
+    cols = (4 * row_block[:, None] + np.arange(4)[None, :]).ravel()
+    data = np.hstack([N, np.ones((m, 1))]).ravel()
+    A = sparse.csr_matrix((data, (rows, cols)), shape=(m, 4 * K))
+    res = linprog(
+        c=np.tile([0.0, 0.0, 0.0, -1.0], K),
+        A_ub=A,
+        b_ub=b,
+        bounds=(None, None),
+        method="highs",
+        options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
+    )
+    if res.status != 0:  # pragma: no cover - bounded (polytopes), feasible (s free)
+        raise ProblemError(f"common-point LP failed on {K} subsets: {res.message}")
+    return res.x[3::4].copy()
 
 
 # ------------------------------------------------------------------------------------ checks
