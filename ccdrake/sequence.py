@@ -91,7 +91,7 @@ from scipy.sparse.csgraph import connected_components
 
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.geometry.convex import ConvexObject
-from ccdrake.geometry.intersect import common_point_depths, intersection_graph
+from ccdrake.geometry.intersect import PlaneStack, intersection_graph
 
 log = logging.getLogger(__name__)
 
@@ -337,7 +337,7 @@ class _CommonPoints:
     batches (`common_point_depths`) so that one round of Algorithm 1 costs a few stacked LPs."""
 
     def __init__(self, objects: Sequence[ConvexObject], tol: float):
-        self.objects = objects
+        self.planes = PlaneStack(objects)
         self.tol = tol
         self.depth: dict[frozenset, float] = {}
         self.n_lp = 0
@@ -345,7 +345,7 @@ class _CommonPoints:
     def fill(self, keys: Iterable[frozenset]) -> None:
         todo = sorted({k for k in keys if k not in self.depth}, key=sorted)
         if todo:
-            d = common_point_depths(self.objects, [sorted(k) for k in todo])
+            d = self.planes.depths([sorted(k) for k in todo])
             self.depth.update(zip(todo, d.tolist(), strict=True))
             self.n_lp += len(todo)
 
@@ -709,8 +709,13 @@ def _peel_nerve(cp: _CommonPoints, n: int, edges: np.ndarray, cap: int | None, c
             # no nerve edge without a graph edge inside S: |S| points, never contractible
             and any(b in nbrs[a] for a, b in itertools.combinations(S, 2))
         ]
-        for (v, S), nerve in zip(jobs, _leaf_nerves(cp, jobs, nbrs), strict=True):
-            decided[(v, S)] = _choose_parent(cp, v, nerve, condition)
+        pools = [_parent_pool(nerve, condition) for nerve in _leaf_nerves(cp, jobs, nbrs)]
+        cp.fill(frozenset((v, p)) for (v, _), pool in zip(jobs, pools, strict=True)
+                for p in pool if len(pool) > 1)
+        for (v, S), pool in zip(jobs, pools, strict=True):
+            # the deepest overlap; of equal depths the first, i.e. the lowest index
+            depth = [cp.depth[frozenset((v, p))] for p in pool] if len(pool) > 1 else [0.0]
+            decided[(v, S)] = pool[int(np.argmax(depth))] if pool else None
         take, is_taken = [], np.zeros(n, dtype=bool)
         for v in cand.tolist():  # Lines 7-11, index order
             S = hood[v]
@@ -736,20 +741,15 @@ def _peel_nerve(cp: _CommonPoints, n: int, edges: np.ndarray, cap: int | None, c
     return np.flatnonzero(alive).tolist(), removed, parent
 
 
-def _choose_parent(cp: _CommonPoints, v: int, nerve, condition: str) -> int | None:
-    """The parent of leaf ``v`` with nerve ``nerve`` (maximal simplices), or None if no leaf."""
-    if not nerve:  # too large to build: refused
-        return None
+def _parent_pool(nerve, condition: str) -> list[int]:
+    """Objects the leaf may grow from (sorted), given its nerve (maximal simplices): the cone's
+    apexes; under "contractible", every vertex of a collapsible nerve that is no cone; [] when
+    the object is no leaf (or its nerve was too large to build)."""
+    if not nerve:
+        return []
     apex = _apexes(nerve)
     if apex:
-        pool = sorted(apex)
-    elif condition == "contractible" and _collapsible(nerve):
-        pool = sorted(frozenset.union(*nerve))
-    else:
-        return None
-    if len(pool) == 1:
-        return pool[0]
-    keys = [frozenset((v, p)) for p in pool]
-    cp.fill(keys)
-    depth = np.array([cp.depth[k] for k in keys])
-    return pool[int(np.argmax(depth))]  # the first of equal depths: the lowest index
+        return sorted(apex)
+    if condition == "contractible" and _collapsible(nerve):
+        return sorted(frozenset.union(*nerve))
+    return []

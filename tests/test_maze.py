@@ -11,7 +11,7 @@ from ccdrake.errors import ProblemError
 from ccdrake.geometry.decompose import decompose_scene
 from ccdrake.scenes import load, scene_from_dict, scene_to_dict
 from ccdrake.scenes.maze import maze_layout, maze_scene, route
-from ccdrake.sequence import homotopy_invariants, leaf_sequence
+from ccdrake.sequence import homotopy_invariants, leaf_sequence, nerve_betti
 
 
 def _cell_edges(layout):
@@ -64,6 +64,34 @@ def test_walls_are_the_boundary_cycle_plus_trees(seed):
     assert leaf_sequence(objects, tol=0.0).edges == seq.edges
 
 
+@pytest.mark.parametrize("seed", [0, 3])
+def test_cell_walls_overlap_at_the_nodes_and_the_nerve_keeps_the_boundary(seed):
+    """walls=cells: one box per cell side, cell + wall long; the same maze (the same occupied
+    space) as the runs. Boxes meeting at a node share its wall x wall square: the paper's
+    condition keeps most walls, the nerve condition the 4 n boundary boxes (the one loop)."""
+    n, c, w = 8, 0.45, 0.05
+    runs, cells = maze_scene(seed), maze_scene(seed, walls="cells")
+    assert cells.name == f"maze-8x8-cells-seed{seed}" and runs.name == f"maze-8x8-seed{seed}"
+    assert len(cells.obstacles) == 2 * n * (n + 1) - (n * n - 1)  # sides minus the doors
+    assert all(sorted(o.shape.size)[1:] == pytest.approx([0.3, c + w]) for o in cells.obstacles)
+    a, b = decompose_scene(runs), decompose_scene(cells)
+    pts = np.random.default_rng(seed).uniform([-0.1, -0.1, -0.05], [n * c + 0.1] * 2 + [0.2],
+                                              (20000, 3))
+    inside = [np.min([o.signed_distance(pts) for o in objs], axis=0) <= 0 for objs in (a, b)]
+    assert np.array_equal(*inside) and inside[0].any()  # the same walls, cut differently
+    paper = leaf_sequence(b, leaf_condition="paper", tol=1e-6)
+    assert len(paper.initial) > n * n / 2
+    seq = leaf_sequence(b, tol=1e-6)
+    names = [o.name for o in b]
+    boundary = [f"wall_h{i}_0" for i in range(n)] + [f"wall_h{i}_{n}" for i in range(n)] + [
+        f"wall_v0_{j}" for j in range(n)] + [f"wall_v{n}_{j}" for j in range(n)]
+    assert sorted(names[i] for i in seq.initial) == sorted(boundary)
+    assert nerve_betti(b, seq.initial, tol=1e-6) == nerve_betti(b, tol=1e-6) == (1, 1, 0)
+    # runs: no three boxes share a point, so both conditions agree
+    assert leaf_sequence(a, tol=1e-6).leaf_sets == leaf_sequence(
+        a, tol=1e-6, leaf_condition="paper").leaf_sets
+
+
 def test_scene_and_its_round_trip():
     scene = load("maze", seed=2, cells=4, reverse=False, turning_radius=0.3)
     assert scene.robot == "car" and scene.nonholonomic and not scene.reverse
@@ -96,6 +124,10 @@ def test_bad_parameters_raise():
         load("maze", seed=0, colour="red")
     with pytest.raises(ProblemError, match="only generators"):
         load("car_gap", cells=3)
+    with pytest.raises(ProblemError, match="walls must be one of 'runs', 'cells'; got 'bricks'"):
+        load("maze", seed=0, walls="bricks")
+    with pytest.raises(ProblemError, match="walls must be one of .*; got 3"):
+        load("maze", seed=0, walls=3)
 
 
 def test_cli_passes_generator_params(tmp_path, monkeypatch):
@@ -106,6 +138,8 @@ def test_cli_passes_generator_params(tmp_path, monkeypatch):
     monkeypatch.setenv("CCDRAKE_CACHE_DIR", str(tmp_path / "cache"))
     # A malformed parameter is an input error (exit 2) naming it.
     assert main(["plan", "maze", "--param", "cells"]) == 2
+    assert parse_params(["walls=cells"]) == {"walls": "cells"}
+    assert main(["plan", "maze", "--param", "walls=bricks"]) == 2
 
 
 # ---------------------------------------------------------------------------- end to end

@@ -51,6 +51,7 @@ _SEG_CHUNK = 1_000_000  # segment pairs per block in the distance kernel
 _LP_BLOCKS = 256  # subsets per stacked LP in common_point_depths
 
 __all__ = [
+    "PlaneStack",
     "common_point_depths",
     "intersection_graph",
     "intersects",
@@ -150,7 +151,14 @@ def common_point_depths(
     ``N_i x + s <= b_i`` for every member ``i`` (unit face normals): ``s* > 0`` iff the members'
     interiors share a point, ``s* = 0`` when they only touch, ``s* < 0`` when they share none;
     ``s* >= -tol`` is "a common point within tol" (module docstring). For one object it is its
-    plane inradius, for two the ``penetration_lp`` value.
+    plane inradius, for two the ``penetration_lp`` value. See `PlaneStack` (pack once, query
+    many times).
+    """
+    return PlaneStack(objects).depths(subsets)
+
+
+class PlaneStack:
+    """The H-representations of ``objects`` packed once, for many `depths` queries.
 
     Vectorized over subsets: independent LPs share no variable, so up to ``_LP_BLOCKS`` of them
     are stacked into one block-diagonal LP whose objective is the sum of their ``s`` (maximising
@@ -158,33 +166,40 @@ def common_point_depths(
     feasibility tolerances are 1e-10 (absolute, so about 1e-10 m): well below any touching
     tolerance in use (1e-9 m and up), but do not decide exact contact at tol = 0 with it.
     """
-    objects = list(objects)
-    for k, o in enumerate(objects):
-        _check_object(o, f"objects[{k}]")
-    subs = [np.asarray(t, dtype=np.int64).ravel() for t in subsets]
-    n = len(objects)
-    for k, t in enumerate(subs):
-        if t.size == 0:
-            raise ProblemError(f"subsets[{k}] is empty; a common point needs at least one object")
-        if t.min() < 0 or t.max() >= n:
-            raise ProblemError(f"subsets[{k}] = {t.tolist()} has an index outside [0, {n})")
-    out = np.empty(len(subs))
-    if not subs:
+
+    def __init__(self, objects: Sequence[ConvexObject]):
+        objects = list(objects)
+        for k, o in enumerate(objects):
+            _check_object(o, f"objects[{k}]")
+        self.n = len(objects)
+        self.counts = np.array([o.normals.shape[0] for o in objects], dtype=np.int64)
+        self.first = np.concatenate([[0], np.cumsum(self.counts)[:-1]]).astype(np.int64)
+        self.normals = np.vstack([o.normals for o in objects]) if objects else np.zeros((0, 3))
+        self.offsets = np.concatenate([o.offsets for o in objects]) if objects else np.zeros(0)
+        self.centres = np.array([o.vertices.mean(axis=0) for o in objects]).reshape(-1, 3)
+
+    def depths(self, subsets: Sequence[Sequence[int]]) -> np.ndarray:
+        """``s*`` of each subset (see `common_point_depths`), metres."""
+        subs = [np.asarray(t, dtype=np.int64).ravel() for t in subsets]
+        for k, t in enumerate(subs):
+            if t.size == 0:
+                raise ProblemError(
+                    f"subsets[{k}] is empty; a common point needs at least one object"
+                )
+            if t.min() < 0 or t.max() >= self.n:
+                raise ProblemError(
+                    f"subsets[{k}] = {t.tolist()} has an index outside [0, {self.n})"
+                )
+        out = np.empty(len(subs))
+        for s0 in range(0, len(subs), _LP_BLOCKS):
+            out[s0 : s0 + _LP_BLOCKS] = _stacked_lp(self, subs[s0 : s0 + _LP_BLOCKS])
         return out
-    counts = np.array([o.normals.shape[0] for o in objects], dtype=np.int64)
-    first = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    normals = np.vstack([o.normals for o in objects])
-    offsets = np.concatenate([o.offsets for o in objects])
-    centres = np.array([o.vertices.mean(axis=0) for o in objects])
-    for s0 in range(0, len(subs), _LP_BLOCKS):
-        out[s0 : s0 + _LP_BLOCKS] = _stacked_lp(
-            subs[s0 : s0 + _LP_BLOCKS], counts, first, normals, offsets, centres
-        )
-    return out
 
 
-def _stacked_lp(subs, counts, first, normals, offsets, centres) -> np.ndarray:
+def _stacked_lp(pk: PlaneStack, subs: list[np.ndarray]) -> np.ndarray:
     """One block-diagonal LP for the subsets ``subs``: each block's ``s*`` (see above)."""
+    counts, first, normals, offsets, centres = (
+        pk.counts, pk.first, pk.normals, pk.offsets, pk.centres)
     K = len(subs)
     sizes = np.array([t.size for t in subs], dtype=np.int64)
     members = np.concatenate(subs)

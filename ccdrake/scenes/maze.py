@@ -1,6 +1,7 @@
 """Built-in generator ``maze``: a nonholonomic car drives through a perfect maze (paper Sec. V.C).
 
-``load("maze", seed=N, cells=8, cell=0.45, wall=0.05, car=(0.30, 0.15), turning_radius=0.25)``
+``load("maze", seed=N, cells=8, cell=0.45, wall=0.05, car=(0.30, 0.15), turning_radius=0.25,
+walls="runs")``
 builds an ``cells x cells`` grid maze with one path between any two cells (a random spanning
 tree of the cell grid grown by randomized depth-first search from the start cell, the
 "recursive backtracker": long winding corridors, few junctions),
@@ -21,8 +22,8 @@ Layout (metres; the maze's south-west outer corner at the origin, x east, y nort
   might have to turn round inside a 0.40 m dead-end cell (a many-cusp manoeuvre, impossible
   for a Dubins car), which is not what the benchmark measures.
 
-Walls as boxes, chosen for Algorithm 1. Every maximal straight run of wall segments on one grid
-line is ONE box, extended by ``wall / 2`` beyond its end nodes so that boxes meeting at a node
+Walls as boxes, two styles (``walls``). ``"runs"`` (the default), chosen for Algorithm 1: every
+maximal straight run of wall segments on one grid line is ONE box, extended by ``wall / 2`` beyond its end nodes so that boxes meeting at a node
 overlap by a ``wall x wall`` square (robustly, not just touching). At a grid node at most one
 horizontal and one vertical run meet, so two boxes intersect exactly where their runs share a
 node. The outer boundary is four boxes forming a 4-cycle. In a perfect maze the inner walls are
@@ -30,7 +31,17 @@ a forest in which each tree meets the boundary exactly once (the walls are a spa
 the dual grid, whose outer node is the boundary), so the intersection graph is the boundary
 cycle with trees hung on it: Algorithm 1 keeps the four boundary boxes in V_init and glues the
 inner walls back in leaf sets from the boundary inwards - the "enlarged free space" of the
-paper is the empty box. `maze_graph` returns the cell graph and walls for tests and analysis.
+paper is the empty box. No three boxes share a point, so the paper's condition and the nerve
+condition (`ccdrake.sequence`) give the same sequence.
+
+``"cells"``: one box per cell side, ``cell + wall`` long and centred on the side, as people model
+mazes by hand: the boxes that meet at a grid node (two to four) all contain the node's
+``wall x wall`` square, so they overlap pairwise there and the intersection graph has a clique
+at every junction. The paper's condition keeps most walls in V_init (no box of a triangle meets
+exactly one other); the nerve condition sees a simplex at every node (one common square), keeps
+the ``4 cells`` boundary boxes (a genuine loop) and glues every inner wall back, a tree's tips
+first: one leaf set per cell side along the longest chain of sides from the boundary, where
+``"runs"`` needs one per box.
 """
 
 from __future__ import annotations
@@ -49,7 +60,15 @@ log = logging.getLogger(__name__)
 
 NAME = "maze"
 
-__all__ = ["MazeLayout", "generate", "maze_layout", "maze_scene", "planner_block", "route"]
+__all__ = [
+    "WALL_STYLES",
+    "MazeLayout",
+    "generate",
+    "maze_layout",
+    "maze_scene",
+    "planner_block",
+    "route",
+]
 
 
 @dataclass(frozen=True)
@@ -58,14 +77,18 @@ class MazeLayout:
 
     n : cells per side. open_east : (n, n) bool, cell (i, j) open to (i + 1, j) (last column
     False). open_north : (n, n) bool, cell (i, j) open to (i, j + 1) (last row False).
-    walls : tuple of ((i0, j0), (i1, j1)) grid-node runs, i0 <= i1, j0 <= j1, one per box, the
-    four boundary runs first (south, north, west, east).
+    walls : tuple of ((i0, j0), (i1, j1)) grid-node segments, i0 <= i1, j0 <= j1, one per box:
+    with ``wall_style`` "runs" the maximal runs, the four boundary runs first (south, north,
+    west, east); with "cells" every cell side, the 4 n boundary sides first (south, north,
+    west, east, each in increasing order), then the inner horizontal, then the inner vertical.
+    wall_style : "runs" or "cells" (module docstring).
     """
 
     n: int
     open_east: np.ndarray
     open_north: np.ndarray
     walls: tuple
+    wall_style: str = "runs"
 
     def neighbours(self, i: int, j: int) -> list[tuple[int, int]]:
         out = []
@@ -94,9 +117,25 @@ def _check_pos(name, v):
     return float(v)
 
 
-def maze_layout(n: int, rng: np.random.Generator, ends_along_x: bool = True) -> MazeLayout:
-    """A perfect maze by randomized depth-first search from cell (0, 0)."""
+#: Accepted values of the ``walls`` parameter (module docstring).
+WALL_STYLES = ("runs", "cells")
+
+
+def _check_walls(walls) -> str:
+    if not isinstance(walls, str) or walls not in WALL_STYLES:
+        raise ProblemError(
+            f"maze: walls must be one of {', '.join(map(repr, WALL_STYLES))}; got {walls!r}"
+        )
+    return walls
+
+
+def maze_layout(
+    n: int, rng: np.random.Generator, ends_along_x: bool = True, walls: str = "runs"
+) -> MazeLayout:
+    """A perfect maze by randomized depth-first search from cell (0, 0); ``walls`` picks how
+    its walls are cut into boxes (the maze itself depends on ``rng`` only)."""
     n = _check_int("cells", n, 2)
+    walls = _check_walls(walls)
     open_east = np.zeros((n, n), dtype=bool)
     open_north = np.zeros((n, n), dtype=bool)
     forbidden = set()
@@ -131,7 +170,8 @@ def maze_layout(n: int, rng: np.random.Generator, ends_along_x: bool = True) -> 
         stack.append((a, b))
     if not seen.all():  # pragma: no cover - the grid minus two corner edges is connected
         raise ProblemError("maze: the depth-first search did not reach every cell")
-    return MazeLayout(n, open_east, open_north, tuple(_wall_runs(n, open_east, open_north)))
+    cut = _wall_runs if walls == "runs" else _wall_cells
+    return MazeLayout(n, open_east, open_north, tuple(cut(n, open_east, open_north)), walls)
 
 
 def _wall_runs(n, open_east, open_north):
@@ -147,6 +187,17 @@ def _wall_runs(n, open_east, open_north):
         present = ~open_east[i - 1, :]
         runs += [((i, a), (i, b)) for a, b in _runs_of(present)]
     return runs
+
+
+def _wall_cells(n, open_east, open_north):
+    """Every wall segment (cell side) on its own, as ((i0, j0), (i1, j1)) node pairs."""
+    cells = [((i, 0), (i + 1, 0)) for i in range(n)] + [((i, n), (i + 1, n)) for i in range(n)]
+    cells += [((0, j), (0, j + 1)) for j in range(n)] + [((n, j), (n, j + 1)) for j in range(n)]
+    for j in range(1, n):
+        cells += [((i, j), (i + 1, j)) for i in np.flatnonzero(~open_north[:, j - 1]).tolist()]
+    for i in range(1, n):
+        cells += [((i, j), (i, j + 1)) for j in np.flatnonzero(~open_east[i - 1, :]).tolist()]
+    return cells
 
 
 def _runs_of(present: np.ndarray) -> list[tuple[int, int]]:
@@ -194,10 +245,13 @@ def maze_scene(
     car_height: float = 0.1,
     safe_distance: float = 0.005,
     ends_along_x: bool = True,
+    walls: str = "runs",
     planner: dict | None = None,
 ) -> Scene:
     """The maze scene of ``seed`` (None means 0); parameters as in the module docstring.
 
+    walls : "runs" (one box per straight run of wall) or "cells" (one box per cell side,
+    ``cell + wall`` long, overlapping its neighbours at the nodes); the same maze either way.
     cells : cells per side. cell : cell pitch, m. wall : wall thickness, m. car : (length,
     width), m. turning_radius : m, None for the holonomic car. reverse : Reeds-Shepp (True) or
     Dubins (False). height : wall height, m. car_height : m. safe_distance : d_hat, m.
@@ -205,6 +259,7 @@ def maze_scene(
     """
     seed = 0 if seed is None else _check_int("seed", seed, 0)
     n = _check_int("cells", cells, 2)
+    walls = _check_walls(walls)
     c = _check_pos("cell", cell)
     w = _check_pos("wall", wall)
     h = _check_pos("height", height)
@@ -226,13 +281,16 @@ def maze_scene(
             f"maze: the car ({length} x {width} m) does not fit a {c - w:.3f} m corridor"
         )
     rng = np.random.default_rng(seed)
-    layout = maze_layout(n, rng, ends_along_x=bool(ends_along_x))
+    layout = maze_layout(n, rng, ends_along_x=bool(ends_along_x), walls=walls)
     floor = -ch / 2
     obstacles = []
     for k, ((i0, j0), (i1, j1)) in enumerate(layout.walls):
         x0, x1 = i0 * c - w / 2, i1 * c + w / 2
         y0, y1 = j0 * c - w / 2, j1 * c + w / 2
-        name = ("south", "north", "west", "east")[k] if k < 4 else f"w{k:02d}"
+        if walls == "cells":
+            name = f"h{i0}_{j0}" if j0 == j1 else f"v{i0}_{j0}"
+        else:
+            name = ("south", "north", "west", "east")[k] if k < 4 else f"w{k:02d}"
         obstacles.append(
             Obstacle(
                 id=f"wall_{name}",
@@ -256,7 +314,7 @@ def maze_scene(
         car_size=(length, width, ch),
         turning_radius=turning_radius,
         reverse=bool(reverse),
-        name=f"maze-{n}x{n}-seed{seed}",
+        name=f"maze-{n}x{n}-seed{seed}" if walls == "runs" else f"maze-{n}x{n}-cells-seed{seed}",
         source=NAME,
         seed=seed,
     )
