@@ -1,6 +1,6 @@
 """Nonholonomic car in a maze (paper Sec. V.C, issue 9) over seeds: run by hand.
 
-    python benchmarks/bench_maze.py [--seeds 0-19] [--cells 8] [--cell 0.45]
+    python benchmarks/bench_maze.py [--seeds 0-19] [--cells 8] [--cell 0.45] [--walls runs]
         [--methods ccdrake,nointerp,ompl:RRTConnect,ompl:BKPIECE1] [--ompl-time 30]
         [--time-limit 120] [--out benchmarks/results/maze.jsonl] [--set KEY=VALUE ...]
 
@@ -65,6 +65,8 @@ def run_ours(scene, settings: PlanSettings) -> dict:
         "iterations": r.iterations, "stages": len(r.stages),
         "waypoints": None if r.path is None else len(r.path), "message": r.message[:300],
         "stage_statuses": _count(s.status for s in r.stages),
+        "n_objects": r.n_objects, "n_initial": r.n_initial,
+        "leaf_sets": None if not r.sequence else len(r.sequence["leaf_sets"]),
     }
     if r.path is not None:
         row.update(_validation_fields(validate(scene, r.path)))
@@ -131,6 +133,8 @@ def main(argv=None) -> int:
     ap.add_argument("--cells", type=int, default=8)
     ap.add_argument("--cell", type=float, default=0.45)
     ap.add_argument("--reverse", choices=("true", "false"), default="true")
+    ap.add_argument("--walls", choices=("runs", "cells"), default="runs",
+                    help="wall boxes: one per straight run, or one per cell side")
     ap.add_argument("--methods", default="ccdrake,nointerp,ompl:RRTConnect,ompl:BKPIECE1")
     ap.add_argument("--ompl-time", type=float, default=30.0)
     ap.add_argument("--time-limit", type=float, default=120.0)
@@ -139,7 +143,8 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="benchmarks/results/maze.jsonl")
     args = ap.parse_args(argv)
     seeds = parse_seeds(args.seeds)
-    params = {"cells": args.cells, "cell": args.cell, "reverse": args.reverse == "true"}
+    params = {"cells": args.cells, "cell": args.cell, "reverse": args.reverse == "true",
+              "walls": args.walls}
     host = machine_info()
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -5,7 +5,8 @@
 The scene: a few chains (random walks of rotated boxes, neighbours overlapping) and a ring of
 rotated boxes (one cycle, which Algorithm 1 must keep in V_init), spread out in a 12 m cube.
 Prints the best-of-N wall time of ``intersection_graph`` and of ``leaf_sequence`` on the
-precomputed graph, and of ``leaf_sequence`` computing its own graph.
+precomputed graph (nerve condition, the default, and the paper's), and of ``leaf_sequence``
+computing its own graph.
 """
 
 from __future__ import annotations
@@ -84,6 +85,8 @@ def main(argv=None) -> None:
     objs = make_scene(args.chains, args.per_chain, args.ring, args.seed)
     t_graph, edges = best_of(lambda: intersection_graph(objs), args.repeat)
     t_alg, seq = best_of(lambda: leaf_sequence(objs, graph=edges), args.repeat)
+    t_paper, paper = best_of(
+        lambda: leaf_sequence(objs, graph=edges, leaf_condition="paper"), args.repeat)
     t_all, _ = best_of(lambda: leaf_sequence(objs), args.repeat)
     comps, cycles = homotopy_invariants(range(len(objs)), edges)
     print(f"host: {platform.processor() or platform.machine()}, python {platform.python_version()}")
@@ -96,7 +99,10 @@ def main(argv=None) -> None:
         f"largest {max((len(s) for s in seq.leaf_sets), default=0)}"
     )
     print(f"intersection_graph:            {1e3 * t_graph:8.1f} ms (best of {args.repeat})")
-    print(f"leaf_sequence (given graph):   {1e3 * t_alg:8.1f} ms")
+    print(f"paper's condition: V_init keeps {len(paper.initial)} objects; "
+          f"{paper.n_leaf_sets} leaf sets")
+    print(f"leaf_sequence (given graph):   {1e3 * t_alg:8.1f} ms (nerve condition)")
+    print(f"leaf_sequence (given graph):   {1e3 * t_paper:8.1f} ms (paper's condition)")
     print(f"leaf_sequence (graph + Alg. 1): {1e3 * t_all:7.1f} ms")
 
 

@@ -337,7 +337,8 @@ class _CommonPoints:
     batches (`common_point_depths`) so that one round of Algorithm 1 costs a few stacked LPs."""
 
     def __init__(self, objects: Sequence[ConvexObject], tol: float):
-        self.planes = PlaneStack(objects)
+        self.objects = objects
+        self.planes: PlaneStack | None = None  # packed at the first LP
         self.tol = tol
         self.depth: dict[frozenset, float] = {}
         self.n_lp = 0
@@ -345,6 +346,8 @@ class _CommonPoints:
     def fill(self, keys: Iterable[frozenset]) -> None:
         todo = sorted({k for k in keys if k not in self.depth}, key=sorted)
         if todo:
+            if self.planes is None:
+                self.planes = PlaneStack(self.objects)
             d = self.planes.depths([sorted(k) for k in todo])
             self.depth.update(zip(todo, d.tolist(), strict=True))
             self.n_lp += len(todo)
@@ -682,33 +685,33 @@ def _peel_paper(n: int, edges: np.ndarray, cap: int | None):
 def _peel_nerve(cp: _CommonPoints, n: int, edges: np.ndarray, cap: int | None, condition: str):
     """Lines 5-14 with the nerve condition: (V_init, sets, parents).
 
-    Per round: the alive neighbours S of every alive object; |S| = 1 is a leaf at once (its
-    parent the neighbour), |S| >= 2 needs the nerve, built for all such objects of the round
-    in one batch and remembered per (object, S) across rounds (S only shrinks). Then the
-    objects that qualify join in index order unless a neighbour already joined (Condition 1.2).
+    Per round, vectorized over the alive objects: degrees and triangles of the alive graph. An
+    object with one alive neighbour is a leaf at once (its parent the neighbour); one with
+    several needs its nerve only when an alive triangle passes through it (otherwise ``N_L`` is
+    |S| points: no leaf). Those nerves are built for the whole round in one batch and
+    remembered per (object, S) across rounds (S only shrinks). Then the objects that qualify
+    join in index order unless a neighbour already joined (Condition 1.2).
     """
-    A = adjacency(edges, n)
-    nbrs = _neighbour_sets(edges, n)
+    e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    nbrs = _neighbour_sets(e, n)
+    tris = np.array(  # every triangle (a < b < c) of the graph, found once
+        [(a, b, c) for a, b in e.tolist() for c in nbrs[a] & nbrs[b] if c > b], dtype=np.int64
+    ).reshape(-1, 3)
     alive = np.ones(n, dtype=bool)
     removed: list[np.ndarray] = []
     parent: dict[int, int] = {}
     decided: dict[tuple[int, tuple[int, ...]], int | None] = {}  # (v, S) -> parent or None
     n_multi = 0
     while alive.any():
-        deg = A @ alive.astype(np.int64)
-        cand = np.flatnonzero(alive & (deg >= 1))
-        hood = {}
-        for v in cand.tolist():
-            row = A.indices[A.indptr[v] : A.indptr[v + 1]]
-            hood[v] = tuple(sorted(row[alive[row]].tolist()))
-        jobs = [
-            (v, S)
-            for v, S in hood.items()
-            if len(S) >= 2
-            and (v, S) not in decided
-            # no nerve edge without a graph edge inside S: |S| points, never contractible
-            and any(b in nbrs[a] for a, b in itertools.combinations(S, 2))
-        ]
+        live = e[alive[e[:, 0]] & alive[e[:, 1]]]
+        deg = np.bincount(live.ravel(), minlength=n)
+        # the unique alive neighbour of a degree-1 object: the sum over its alive edges
+        nb_sum = np.bincount(live[:, 0], weights=live[:, 1], minlength=n) + np.bincount(
+            live[:, 1], weights=live[:, 0], minlength=n)
+        tri = np.bincount(tris[np.all(alive[tris], axis=1)].ravel(), minlength=n)
+        multi = np.flatnonzero(alive & (deg >= 2) & (tri > 0)).tolist()
+        hood = {v: tuple(sorted(j for j in nbrs[v] if alive[j])) for v in multi}
+        jobs = [(v, S) for v, S in hood.items() if (v, S) not in decided]
         pools = [_parent_pool(nerve, condition) for nerve in _leaf_nerves(cp, jobs, nbrs)]
         cp.fill(frozenset((v, p)) for (v, _), pool in zip(jobs, pools, strict=True)
                 for p in pool if len(pool) > 1)
@@ -716,16 +719,18 @@ def _peel_nerve(cp: _CommonPoints, n: int, edges: np.ndarray, cap: int | None, c
             # the deepest overlap; of equal depths the first, i.e. the lowest index
             depth = [cp.depth[frozenset((v, p))] for p in pool] if len(pool) > 1 else [0.0]
             decided[(v, S)] = pool[int(np.argmax(depth))] if pool else None
-        take, is_taken = [], np.zeros(n, dtype=bool)
-        for v in cand.tolist():  # Lines 7-11, index order
-            S = hood[v]
-            p = S[0] if len(S) == 1 else decided.get((v, S))
-            if p is None or is_taken[list(S)].any():
+        choice = {int(v): int(nb_sum[v]) for v in np.flatnonzero(alive & (deg == 1))}
+        choice.update((v, decided[(v, hood[v])]) for v in multi
+                      if decided[(v, hood[v])] is not None)
+        take: list[int] = []
+        taken: set[int] = set()
+        for v in sorted(choice):  # Lines 7-11, index order
+            if nbrs[v] & taken:
                 continue
             take.append(v)
-            is_taken[v] = True
-            parent[v] = p
-            n_multi += len(S) > 1
+            taken.add(v)
+            parent[v] = choice[v]
+            n_multi += deg[v] > 1
             if cap is not None and len(take) >= cap:
                 break
         if not take:  # Line 14: |V^l_k| = 0
