@@ -8,7 +8,8 @@ Every scene is decomposed as the planner does it (the scene's ``planner`` block 
 default `PlanSettings`: decomposition settings and ``graph_tolerance``), its intersection graph
 computed once, and Algorithm 1 run with ``leaf_condition`` "paper", "nerve" (the default) and
 "contractible". Per family: how many objects, V_init and the number of leaf sets K under each
-condition (median and range over the scenes), whether the nerve sequence keeps the union's
+condition (median and range over the scenes), on how many scenes the nerve condition changes
+the sequence (V_init, leaf sets or parents), whether the nerve sequence keeps the union's
 Betti numbers (`ccdrake.sequence.nerve_betti` of V_init equal to that of V_tot, on every scene),
 and the wall time of the graph and of the nerve sequencing (median and max, ms).
 ``--changes`` counts the tool-extraction seeds whose leaf sequence (V_init, sets, parents) the
@@ -56,6 +57,8 @@ def sequence_scene(scene) -> dict:
     betti = nerve_betti(objects, tol=tol, edges=edges)
     row["betti"] = betti
     row["kept"] = nerve_betti(objects, seqs["nerve"].initial, tol=tol, edges=edges) == betti
+    a, b = seqs["paper"], seqs["nerve"]
+    row["changed"] = (a.initial, a.leaf_sets, a.parent) != (b.initial, b.leaf_sets, b.parent)
     row["seqs"] = seqs
     return row
 
@@ -106,15 +109,16 @@ def main(argv=None) -> int:
           f"python {platform.python_version()}, {time.strftime('%Y-%m-%d')}")
     print()
     print("| family | scenes | objects | V_init paper | V_init nerve | V_init contractible "
-          "| K paper | K nerve | union b0,b1,b2 | nerve keeps it | graph ms (med/max) "
-          "| nerve seq. ms (med/max) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| K paper | K nerve | sequence changed | union b0,b1,b2 | nerve keeps it "
+          "| graph ms (med/max) | nerve seq. ms (med/max) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for label, scenes in families(args):
         rows = [sequence_scene(sc) for sc in scenes]
         bettis = sorted({r["betti"] for r in rows})
         print(f"| {label} | {len(rows)} | {_rng(r['objects'] for r in rows)} | "
               + " | ".join(_rng(r[f"{c}_init"] for r in rows) for c in CONDITIONS) + " | "
               + f"{_rng(r['paper_K'] for r in rows)} | {_rng(r['nerve_K'] for r in rows)} | "
+              + f"{sum(r['changed'] for r in rows)}/{len(rows)} | "
               + ("; ".join(",".join(map(str, b)) for b in bettis)) + " | "
               + f"{sum(r['kept'] for r in rows)}/{len(rows)} | "
               + f"{_ms(r['graph_ms'] for r in rows)} | {_ms(r['nerve_ms'] for r in rows)} |",
@@ -129,9 +133,8 @@ def main(argv=None) -> int:
             changed = []
             for k in seeds:
                 r = sequence_scene(load(fam, seed=k))
-                a, b = r["seqs"]["paper"], r["seqs"]["nerve"]
-                if (a.initial, a.leaf_sets, a.parent) != (b.initial, b.leaf_sets, b.parent):
-                    changed.append(f"{k}: {len(a.initial)} -> {len(b.initial)}")
+                if r["changed"]:
+                    changed.append(f"{k}: {r['paper_init']} -> {r['nerve_init']}")
             print(f"| {fam} | {args.changes} | {len(changed)}/{len(seeds)} | "
                   + (", ".join(changed) or "-") + " |", flush=True)
     return 0

@@ -98,7 +98,7 @@ log = logging.getLogger(__name__)
 #: Accepted values of ``leaf_condition`` (module docstring).
 LEAF_CONDITIONS = ("nerve", "contractible", "paper")
 #: Most neighbours a leaf's nerve is built over when they do not all share one point (above:
-#: not a leaf). Measured: at most 7 on the project's scene families.
+#: not a leaf). Measured: at most 8 on the scene families of benchmarks/bench_vinit.py.
 MAX_NERVE_VERTICES = 12
 _HELLY = 4  # Helly number of R^3: convex sets share a point iff every 4 of them do
 _MAX_SIMPLICES = 20_000  # a nerve larger than this is refused (not a leaf)
@@ -296,7 +296,8 @@ def homotopy_invariants(nodes: Iterable[int], edges) -> tuple[int, int]:
 
 
 def satisfies_condition1(leaf: Iterable[int], environment: Iterable[int], graph) -> bool:
-    """Condition 1 (leaf set): is ``leaf`` a leaf set with respect to ``environment``?
+    """The paper's Condition 1 (leaf set): is ``leaf`` a leaf set with respect to ``environment``?
+    (The nerve condition needs the geometry: `leaf_nerve`.)
 
     1. every element of ``leaf`` intersects exactly one object of ``environment``, and
     2. no two elements of ``leaf`` intersect.

@@ -92,6 +92,19 @@ def test_cell_walls_overlap_at_the_nodes_and_the_nerve_keeps_the_boundary(seed):
         a, tol=1e-6, leaf_condition="paper").leaf_sets
 
 
+def test_planner_sequences_with_its_leaf_condition():
+    """PlanSettings.leaf_condition reaches Algorithm 1 (the plan stops at once: only the set-up
+    runs): on a 3 x 3 maze of cell walls the nerve keeps the 12 boundary boxes, the paper 15 of
+    the 16."""
+    from ccdrake.planner import PlanSettings, plan
+
+    scene = maze_scene(0, cells=3, walls="cells")
+    for cond, kept in (("nerve", 12), ("paper", 15)):
+        r = plan(scene, PlanSettings(time_limit=1e-3, leaf_condition=cond))
+        assert r.sequence["leaf_condition"] == cond and r.n_initial == kept
+        assert r.n_objects == len(scene.obstacles) == 16
+
+
 def test_scene_and_its_round_trip():
     scene = load("maze", seed=2, cells=4, reverse=False, turning_radius=0.3)
     assert scene.robot == "car" and scene.nonholonomic and not scene.reverse
@@ -177,6 +190,20 @@ def test_small_maze_end_to_end_from_the_cli(tmp_path, monkeypatch):
 def test_8x8_maze_end_to_end(seed, tmp_path, monkeypatch):
     monkeypatch.setenv("CCDRAKE_CACHE_DIR", str(tmp_path))
     _plan_and_check(maze_scene(seed))
+
+
+@pytest.mark.slow
+def test_small_cell_wall_maze_end_to_end(tmp_path, monkeypatch):
+    monkeypatch.setenv("CCDRAKE_CACHE_DIR", str(tmp_path))
+    from ccdrake.planner import PlanSettings, plan
+    from ccdrake.validation import validate
+
+    scene = maze_scene(1, cells=3, walls="cells")
+    r = plan(scene, PlanSettings())
+    assert r.success, r.summary() + "\n" + r.message
+    v = validate(scene, r.path)  # the independent check, along the arcs
+    assert v.valid and v.max_slip <= 1e-4 and v.max_curvature_ratio <= 1.0 + 1e-2
+    assert r.n_initial == 12  # the boundary ring
 
 
 @pytest.mark.slow
