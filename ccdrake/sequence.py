@@ -28,14 +28,14 @@ simplex contains P) the two coincide, the nerve is the same cone for every alpha
 homotopy type is kept throughout the interpolation, exactly the paper's argument. Hence:
 
 - ``"nerve"``: L is a leaf iff ``N_L`` is a cone; its parent is the apex with the deepest overlap
-  ``s*(L, P)`` (the largest ball, in the plane metric, inside ``L n P``, ``common_point_depths``),
-  so that the interpolation starts from the thickest common part and a merely touching
-  neighbour (``s* ~ 0``, where eq. (2)'s front starts from a face or an edge) is not chosen while
-  an overlapping one exists; ties go to the lower index. With ``|S| = 1`` this is the paper's
+  ``s*(L, P)`` (the Chebyshev radius of ``L n P``, the LP of ``common_point_depths``), so that
+  the interpolation starts from the thickest common part and a merely touching neighbour
+  (``s* ~ 0``, where eq. (2)'s front starts from a face or an edge) is not chosen while an
+  overlapping one exists; ties go to the lower index. With ``|S| = 1`` this is the paper's
   parent.
 - ``"contractible"``: L is a leaf iff ``N_L`` collapses to a point (greedy elementary collapses:
-  collapsible implies contractible; a contractible complex the greedy collapse misses, such as
-  the dunce hat, is refused). The homotopy type is then kept at alpha = 0 and 1 of each leaf set
+  collapsible implies contractible; a contractible complex that does not collapse, such as the
+  dunce hat, or a collapsible one the greedy order misses, is refused). The homotopy type is then kept at alpha = 0 and 1 of each leaf set
   but not necessarily in between (a path a-b-c-d grown from b may show d before c-d). The parent
   is an apex if there is one, else the deepest overlap.
 - Condition 1.2 is kept as the paper states it: members of one leaf set do not intersect each
