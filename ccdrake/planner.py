@@ -38,7 +38,7 @@ from ccdrake.goals import GoalMargins
 from ccdrake.program import PathTemplate
 from ccdrake.result import PlanStatus, Result, StageRecord
 from ccdrake.scenes.model import GoalRegion, Scene
-from ccdrake.sequence import leaf_sequence
+from ccdrake.sequence import LEAF_CONDITIONS, leaf_sequence
 from ccdrake.settings import check_fields, settings_from_dict
 from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.drake import SqpSolver
@@ -71,6 +71,10 @@ class PlanSettings:
     shaping : "exponential" (eq. 6) or "linear" [exponential].
     eta : exponential shaping factor, 1/m [20].
     max_leaf_set_size : cap on objects per leaf set (paper's remark on Lines 7-11) [None].
+    leaf_condition : Condition 1 of Algorithm 1 (`ccdrake.sequence`): "nerve" (an object joins
+        when the nerve of its intersections with the environment is a cone on its parent, so
+        boxes overlapping at joints and CoACD pieces sharing faces are no holes), "paper"
+        (exactly one intersection), or "contractible" (any collapsible nerve) [nerve].
     graph_tolerance : touching tolerance of the intersection graph, m (1e-4 suits CoACD pieces,
         which can miss each other by micrometres) [1e-6].
     midpoints : impose the constraint also halfway between waypoints [True].
@@ -120,6 +124,7 @@ class PlanSettings:
     shaping: str = "exponential"
     eta: float = 20.0
     max_leaf_set_size: int | None = None
+    leaf_condition: str = "nerve"
     graph_tolerance: float = 1e-6
     midpoints: bool = True
     end_ramp: int = 3
@@ -146,7 +151,7 @@ class PlanSettings:
     _LABEL = "planner"  # "unknown planner setting ..."
     _ALLOW_INF = ("time_limit",)  # no time budget
     _CHOICES = {"alpha_schedule": ("front", "uniform"), "shaping": ("exponential", "linear"),
-                "solver": ("sqp", "snopt", "ipopt", "nlopt")}
+                "solver": ("sqp", "snopt", "ipopt", "nlopt"), "leaf_condition": LEAF_CONDITIONS}
     #: Keys of earlier versions and what replaced them (an error names the new key).
     _RENAMED = {"stage_cost_rtol": "stage_sqp.cost_rtol", "stage_max_iter": "stage_sqp.max_iter",
                 "stage_stop_when_feasible": "stage_sqp.stop_when_feasible",
@@ -384,7 +389,8 @@ class _Planner:
         self.clock.add("decomposition", time.perf_counter() - t)
         t = time.perf_counter()
         if s.interpolation:
-            seq = leaf_sequence(objects, max_leaf_set_size=s.max_leaf_set_size, tol=s.graph_tolerance)
+            seq = leaf_sequence(objects, max_leaf_set_size=s.max_leaf_set_size,
+                                tol=s.graph_tolerance, leaf_condition=s.leaf_condition)
         else:
             seq = None
         self.clock.add("sequencing", time.perf_counter() - t)
