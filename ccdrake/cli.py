@@ -153,6 +153,7 @@ def parse_overrides(items: list[str]) -> dict:
     import yaml
 
     from ccdrake.errors import SettingsError
+    from ccdrake.scenes.yaml_io import parse_yaml_text
 
     out: dict = {}
     for item in items:
@@ -160,7 +161,7 @@ def parse_overrides(items: list[str]) -> dict:
         if not sep or not key.strip():
             raise SettingsError(f"--set expects KEY=VALUE; got {item!r}")
         try:
-            value = yaml.safe_load(text)
+            value = parse_yaml_text(text)
         except yaml.YAMLError as exc:
             raise SettingsError(f"--set {key}: value {text!r} is not valid YAML ({exc})") from exc
         node = out
@@ -178,6 +179,7 @@ def parse_params(items: list[str]) -> dict:
     import yaml
 
     from ccdrake.errors import ProblemError
+    from ccdrake.scenes.yaml_io import parse_yaml_text
 
     out: dict = {}
     for item in items:
@@ -186,7 +188,7 @@ def parse_params(items: list[str]) -> dict:
         if not sep or not key.isidentifier():
             raise ProblemError(f"--param expects KEY=VALUE with KEY a parameter name; got {item!r}")
         try:
-            out[key] = yaml.safe_load(text)
+            out[key] = parse_yaml_text(text)
         except yaml.YAMLError as exc:
             raise ProblemError(f"--param {key}: value {text!r} is not valid YAML ({exc})") from exc
     return out
@@ -224,6 +226,30 @@ def _plan_scene(args: argparse.Namespace):
     return from_moveit(scene_file, request_file, name=name, **kw)
 
 
+def _check_distinct_outputs(args: argparse.Namespace) -> None:
+    """``--out`` and ``--html`` must not be an input file (the scene, the request) nor each
+    other: writing one would destroy the other. Compared as resolved paths (links followed)."""
+    import os
+
+    from ccdrake.errors import ProblemError
+
+    def real(p: str) -> str:
+        return os.path.realpath(os.path.expanduser(p))
+
+    inputs = {"SCENE": args.scene, "--request": args.request}
+    outputs = {"--out": args.out, "--html": args.html}
+    for oname, out in outputs.items():
+        if not out:
+            continue
+        for iname, inp in inputs.items():
+            if inp and os.path.isfile(inp) and real(inp) == real(out):
+                raise ProblemError(f"{oname} {out}: is the input {iname} file; writing it would "
+                                   f"destroy the input; choose another {oname}")
+    if args.html and real(args.html) == real(args.out):
+        raise ProblemError(f"--out and --html are the same file ({args.out}): the page would "
+                           "replace the result; give them different names")
+
+
 @_register("plan", "plan a path (Algorithm 2) and validate it; exit 0 only when valid", _add_plan)
 def _run_plan(args: argparse.Namespace) -> int:
     from ccdrake.interrupt import stop_on_sigint
@@ -233,6 +259,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     from ccdrake.scenes import load
 
     # Refuse unusable outputs now, not after minutes of planning.
+    _check_distinct_outputs(args)
     check_writable(args.out, what="result file (--out)")
     if args.html:
         check_writable(args.html, what="HTML file (--html)")

@@ -334,6 +334,7 @@ class _Planner:
         model and the program; a Result when the start or goal is invalid, else None."""
         from ccdrake.robots import build_robot
         from ccdrake.validation import check_state
+        from ccdrake.scenes.checks import goal_region_limit_problem
 
         s, scene = self.s, self.scene
         t = time.perf_counter()
@@ -347,6 +348,11 @@ class _Planner:
             sg = check_state(scene, scene.goal, robot=robot)
             if not sg.valid:
                 return self._result(PlanStatus.INVALID_GOAL, message=sg.summary())
+        else:  # a region every alternative of which needs a joint beyond its limits
+            why = goal_region_limit_problem(scene.goal, robot.lower, robot.upper,
+                                            robot.joint_names)
+            if why:
+                return self._result(PlanStatus.INVALID_GOAL, message=why)
         self.clock.add("state_checks", time.perf_counter() - t)
         t = time.perf_counter()
         objects = decompose_scene(scene, s.decomposition)
@@ -403,7 +409,7 @@ class _Planner:
             interp = [(seq.parent[j], j) for j in leaf_set]
             X, ok = self._leaf_set(problem, X, k, env, interp)
             if not ok:
-                failed.append(f"leaf set {k}")
+                failed.append(f"leaf set {k + 1}")
             env = env + list(leaf_set)
         return X, failed, False
 

@@ -659,3 +659,163 @@ def test_start_in_collision_is_a_status_with_a_result_file(tmp_path, capsys):
     assert plan(scene).status == PlanStatus.INVALID_START
     assert "invalid_start" in capsys.readouterr().out
 
+
+
+# ---------------------------------------------------------------------------- issue 20
+# "Inputs that silently do the wrong thing": each must be an error (or a status) that says so.
+def _moveit_files(tmp_path, scene_msg=None, request_msg=None):
+    import copy
+
+    from test_fuzz import MOVEIT_SEEDS
+
+    s0, r0 = copy.deepcopy(MOVEIT_SEEDS[0])
+    s, r = tmp_path / "scene0001.yaml", tmp_path / "request0001.yaml"
+    s.write_text(yaml.safe_dump(scene_msg if scene_msg is not None else s0))
+    r.write_text(yaml.safe_dump(request_msg if request_msg is not None else r0))
+    return s, r, s0, r0
+
+
+@pytest.mark.parametrize("which, path, bad", [
+    ("scene", (), "wrold"),                                  # the issue's misspelt world
+    ("scene", ("world",), "collision_object"),               # ... and collision_objects
+    ("scene", ("world", "collision_objects", 0), "primitve_poses"),
+    ("scene", ("robot_state",), "attached_collision_object"),
+    ("request", (), "goal_constraint"),
+    ("request", ("goal_constraints", 0, "joint_constraints", 0), "postion"),
+    ("request", ("start_state", "joint_state"), "positions"),
+])
+def test_moveit_unknown_key_is_an_error_naming_file_and_key(tmp_path, which, path, bad):
+    s, r, s0, r0 = _moveit_files(tmp_path)
+    node = s0 if which == "scene" else r0
+    for p in path:
+        node = node[p]
+    node[bad] = 1
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    with pytest.raises(ProblemError) as exc:
+        scenes.from_moveit(s, r, mesh_cache=tmp_path / "m")
+    msg = str(exc.value)
+    f = s if which == "scene" else r
+    assert str(f) in msg and "unknown key" in msg and bad in msg
+
+
+def test_moveit_misspelt_world_no_longer_plans_with_no_obstacles(tmp_path, capsys):
+    s, r, s0, r0 = _moveit_files(tmp_path)
+    s0["wrold"] = s0.pop("world")
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    assert main(["plan", str(s), "--request", str(r), "--out", str(tmp_path / "o.json")]) == 2
+    err = capsys.readouterr().err
+    assert "key 'wrold': unknown key (did you mean 'world'?)" in err and str(s) in err
+    assert not (tmp_path / "o.json").exists()
+    # The real MotionBenchMaker field names (and MoveIt 2's) load.
+    s0["world"] = s0.pop("wrold")
+    s0["is_diff"] = False
+    s0["robot_state"]["is_diff"] = False
+    r0.update({"pipeline_id": "ompl", "planner_id": "RRTConnect", "num_planning_attempts": 1,
+               "allowed_planning_time": 5.0, "max_velocity_scaling_factor": 0.0,
+               "workspace_parameters": {"header": {"frame_id": ""}, "min_corner": [-1, -1, -1],
+                                        "max_corner": [1, 1, 1]},
+               "path_constraints": {"name": "", "joint_constraints": []}})
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    assert len(scenes.from_moveit(s, r, mesh_cache=tmp_path / "m").obstacles) == 3
+
+
+def test_moveit_path_constraints_are_refused_not_ignored(tmp_path):
+    s, r, s0, r0 = _moveit_files(tmp_path)
+    r0["path_constraints"] = {"joint_constraints": [{"joint_name": "panda_joint1",
+                                                     "position": 0.0}]}
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    with pytest.raises(ProblemError, match=r"request0001.yaml: key 'path_constraints': path "
+                                           r"and trajectory constraints are not supported"):
+        scenes.from_moveit(s, r, mesh_cache=tmp_path / "m")
+
+
+def test_ccdrake_scene_yaml_with_request_is_refused_clearly(tmp_path, capsys):
+    s, r, _, _ = _moveit_files(tmp_path)
+    scene_yaml = DATA / "franka_slot.yaml"
+    assert main(["plan", str(scene_yaml), "--request", str(r), "--quiet",
+                 "--out", str(tmp_path / "o.json")]) == 2
+    err = capsys.readouterr().err
+    assert f"{scene_yaml}: a ccdrake scene YAML" in err and "without --request" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("case", ["out=scene", "out=request", "html=scene", "html=out"])
+def test_plan_refuses_to_overwrite_its_input_or_its_result(tmp_path, capsys, monkeypatch, case):
+    s, r, _, _ = _moveit_files(tmp_path)
+    y = tmp_path / "s.yaml"
+    y.write_text((DATA / "car_gap.yaml").read_text())
+    called = []
+    monkeypatch.setattr("ccdrake.planner.plan", lambda *a, **k: called.append(1))
+    out, html = str(tmp_path / "r.json"), None
+    argv = ["plan", str(y)]
+    if case == "out=scene":
+        out = str(y)
+    elif case == "out=request":
+        argv = ["plan", str(s), "--request", str(r)]
+        out = str(tmp_path / "." / "request0001.yaml")  # another spelling of the same file
+    elif case == "html=scene":
+        html = str(y)
+    else:
+        html = out
+    before = {p: p.read_bytes() for p in (y, s, r)}
+    assert main(argv + ["--out", out, "--quiet"] + (["--html", html] if html else [])) == 2
+    err = capsys.readouterr().err
+    assert ("destroy the input" in err or "the page would replace the result" in err), err
+    assert not called and all(p.read_bytes() == b for p, b in before.items())
+
+
+def test_two_bench_runs_on_one_out_folder_do_not_both_run(tmp_path, capsys):
+    from ccdrake.bench.runner import LOCK, sweep_lock
+
+    out = tmp_path / "sweep"
+    out.mkdir()
+    with sweep_lock(out):  # another sweep holds the folder (flock: per open file)
+        assert main(["bench", "car_gap", "--out", str(out), "--jobs", "0"]) == 2
+        err = capsys.readouterr().err
+        assert f"--out {out}: another `ccdrake bench` (pid {os.getpid()}" in err
+    assert not (out / "rows.jsonl").exists()
+    # A lock file left by a dead process is taken over.
+    (out / LOCK).write_text("pid 999999 on elsewhere\n")
+    with sweep_lock(out):
+        assert (out / LOCK).read_text().startswith(f"pid {os.getpid()} ")
+
+
+def test_bench_empty_suite_is_refused(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["bench", "", "--out", str(tmp_path / "o"), "--jobs", "0"]) == 2
+    assert "empty SUITE" in capsys.readouterr().err
+
+
+def test_generator_parameters_have_the_type_of_their_default(capsys):
+    with pytest.raises(ProblemError, match=r"parameter 'ends_along_x' must be true or false "
+                                           r"\(default True\); got 'sideways'"):
+        scenes.load("maze", seed=0, ends_along_x="sideways")
+    assert main(["plan", "maze", "--param", "ends_along_x=sideways", "--quiet"]) == 2
+    assert "'ends_along_x' must be true or false" in capsys.readouterr().err
+
+
+def test_scientific_numbers_without_a_dot_are_numbers_on_the_command_line():
+    from ccdrake.cli import parse_overrides, parse_params
+
+    assert parse_params(["cell=45e-2", "wall=5E-2"]) == {"cell": 0.45, "wall": 0.05}
+    assert parse_overrides(["safe_distance=1e-5"]) == {"safe_distance": 1e-5}
+    assert PlanSettings.from_dict(parse_overrides(["feasibility_tol=1e-5"]),
+                                  source="--set").feasibility_tol == 1e-5
+    assert scenes.load("maze", seed=0, **parse_params(["cell=45e-2"])).name.startswith("maze")
+
+
+def test_joint_goal_beyond_its_limit_is_invalid_goal_naming_joint_value_and_limit(tmp_path):
+    d = yaml.safe_load((DATA / "franka_slot.yaml").read_text())
+    d["goal"] = {"any_of": [{"joints": [{"index": 3, "position": 0.2, "below": 0.01,
+                                         "above": 0.01}]}]}
+    f = tmp_path / "beyond.yaml"
+    f.write_text(yaml.safe_dump(d))
+    r = plan(scenes.load(f))
+    assert r.status == PlanStatus.INVALID_GOAL and not r.stages
+    assert "joint 4" in r.message and "0.2" in r.message and "-0.0698" in r.message
+    problems = scenes.state_problems(scenes.load(f), collisions=False)
+    assert any("joint 4" in p and "outside its limits" in p for p in problems)
+    # One reachable alternative is enough: then the region is a goal like any other.
+    d["goal"]["any_of"].append({"joints": [{"index": 3, "position": -2.0}]})
+    f.write_text(yaml.safe_dump(d))
+    assert not scenes.state_problems(scenes.load(f), collisions=False)

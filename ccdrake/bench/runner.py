@@ -23,11 +23,13 @@ solve gives the baselines a ``no_goal`` row.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime
 import json
 import logging
 import os
+import re
 import sys
 import time
 import traceback
@@ -45,6 +47,11 @@ log = logging.getLogger(__name__)
 ROWS = "rows.jsonl"
 GOALS = "goals.jsonl"
 SWEEPS = "sweeps.json"
+#: Lock file of a sweep folder: held (``flock``) by the one ``ccdrake bench`` writing to it.
+LOCK = ".bench.lock"
+#: Keys every row needs, with their types, for ``--resume`` and the report to use it.
+ROW_TYPES = {"problem": str, "method": str, "family": str, "repeat": int, "status": str,
+             "success": bool}
 #: Row keys that hold timings, host or free text: everything else is equal between two runs of
 #: the same sweep (serial, local workers or Dask), see `comparable`.
 VOLATILE_KEYS = frozenset({
@@ -65,7 +72,9 @@ class BenchSettings:
     seed : base seed; a row's seed is derived from it, the problem and the repeat [0].
     method_settings : overrides per method family ({"ompl": {"edge_step": 0.002}, ...}) [{}].
     resume : skip rows already in the output folder [False].
-    progress : a progress bar on stderr; None = only when stderr is a terminal [None].
+    progress : a progress bar on stderr; None = a bar when stderr is a terminal, else one
+        line per finished task with an ETA [None]. False: quiet.
+    connect_timeout : how long to try to reach ``scheduler`` before giving up, s [10].
     """
 
     timeout: float = 10.0
@@ -76,6 +85,7 @@ class BenchSettings:
     method_settings: dict = field(default_factory=dict)
     resume: bool = False
     progress: bool | None = None
+    connect_timeout: float = 10.0
 
     def __post_init__(self) -> None:
         if not (self.timeout > 0):
@@ -84,6 +94,11 @@ class BenchSettings:
             raise SettingsError(f"BenchSettings.repeats must be >= 1; got {self.repeats!r}")
         if self.jobs is not None and int(self.jobs) < 0:
             raise SettingsError(f"BenchSettings.jobs must be >= 0; got {self.jobs!r}")
+        if self.scheduler is not None:
+            check_scheduler_address(self.scheduler)
+        if not (self.connect_timeout > 0):
+            raise SettingsError(f"BenchSettings.connect_timeout must be > 0 s; got "
+                                f"{self.connect_timeout!r}")
         bad = sorted(set(self.method_settings) - {"ccdrake", "no-interpolation", "ompl", "kto",
                                                   "chomp"})
         if bad:
@@ -91,6 +106,19 @@ class BenchSettings:
 
     def n_jobs(self) -> int:
         return (os.cpu_count() or 1) if self.jobs is None else int(self.jobs)
+
+
+_ADDRESS = re.compile(r"^(?:(tcp|tls|ucx|ws|wss)://)?(\[[0-9a-fA-F:]+\]|[A-Za-z0-9_.-]+)"
+                      r":(\d{1,5})$")
+
+
+def check_scheduler_address(address) -> str:
+    """``tcp://HOST:PORT`` (or ``HOST:PORT``, ``tls://...``); SettingsError naming the value."""
+    m = _ADDRESS.match(str(address).strip()) if isinstance(address, str) else None
+    if m is None or not 0 < int(m.group(3)) < 65536:
+        raise SettingsError(f"--scheduler {address!r}: expected a Dask scheduler address like "
+                            "tcp://HOST:8786")
+    return address.strip()
 
 
 def row_seed(base: int, problem: str, repeat: int) -> int:
@@ -201,7 +229,7 @@ def _execute(fn: Callable[[dict], dict], tasks: list[dict], settings: BenchSetti
     if not tasks:
         return
     if settings.scheduler:
-        yield from _execute_dask(fn, tasks, settings.scheduler, stats)
+        yield from _execute_dask(fn, tasks, settings.scheduler, stats, settings.connect_timeout)
     elif settings.n_jobs() == 0:
         stats["workers"] = 0
         for t in tasks:
@@ -264,7 +292,12 @@ def _execute_pool(fn, tasks, n, stats) -> Iterator[tuple[dict, dict]]:
         pool.shutdown(wait=False, cancel_futures=True)
 
 
-def _execute_dask(fn, tasks, address, stats) -> Iterator[tuple[dict, dict]]:
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())[:200]
+
+
+def _execute_dask(fn, tasks, address, stats, timeout: float = 10.0
+                  ) -> Iterator[tuple[dict, dict]]:
     try:
         from distributed import Client, as_completed
     except ImportError as exc:  # pragma: no cover - the bench extra brings it
@@ -272,7 +305,14 @@ def _execute_dask(fn, tasks, address, stats) -> Iterator[tuple[dict, dict]]:
             "--scheduler needs dask.distributed: pip install -e '.[bench]'"
         ) from exc
     t = time.perf_counter()
-    client = Client(address, timeout="30s")
+    try:
+        client = Client(address, timeout=f"{timeout:g}s")
+    except (OSError, TimeoutError) as exc:
+        raise ProblemError(f"--scheduler {address}: cannot reach the Dask scheduler within "
+                           f"{timeout:g} s ({type(exc).__name__}: {_one_line(exc)}); is "
+                           "`dask scheduler` running there?") from None
+    except ValueError as exc:
+        raise SettingsError(f"--scheduler {address!r}: {_one_line(exc)}") from None
     stats["startup"] = stats.get("startup", 0.0) + time.perf_counter() - t
     stats["workers"] = len(client.scheduler_info().get("workers", {}))
     try:
@@ -300,21 +340,128 @@ def crash_row(task: dict, why: str) -> dict:
 
 
 # ---------------------------------------------------------------------------- the sweep
-def read_rows(path: Path) -> list[dict]:
-    """Rows of a JSONL file; a truncated last line (an interrupted write) is skipped."""
+def row_problem(row, types: dict | None = ROW_TYPES) -> str | None:
+    """Why ``row`` is not a row of a sweep (not a mapping, a key missing or of the wrong type,
+    e.g. ``"repeat": "zero"``), or None when it is one."""
+    if not isinstance(row, dict):
+        return f"expected a JSON object, got {type(row).__name__}"
+    for k, t in (types or {}).items():
+        v = row.get(k)
+        if v is None:
+            return f"key {k!r} missing"
+        if not isinstance(v, t) or (t is int and isinstance(v, bool)):
+            return f"key {k!r}: expected {t.__name__}, got {v!r}"[:200]
+    return None
+
+
+def read_rows(path: Path, types: dict | None = ROW_TYPES) -> list[dict]:
+    """Rows of a JSONL file. A line that is not a row (a truncated last line after an
+    interrupted write, binary bytes, a foreign JSON value, a row without the keys of
+    `ROW_TYPES`) is skipped with a warning naming ``file:line``. ``types=None`` keeps any
+    JSON object (for files of other records)."""
     rows = []
+    path = Path(path)
     if not path.is_file():
         return rows
-    with path.open() as fh:
-        for i, line in enumerate(fh):
-            line = line.strip()
+    try:
+        fh = path.open("rb")
+    except OSError as exc:
+        raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from exc
+    with fh:
+        for i, raw in enumerate(fh):
+            try:
+                line = raw.decode("utf-8").strip()
+            except UnicodeDecodeError:
+                log.warning("%s:%d: row skipped: not UTF-8 text (a binary file?)", path, i + 1)
+                continue
             if not line:
                 continue
             try:
-                rows.append(json.loads(line))
-            except json.JSONDecodeError:
+                row = json.loads(line)
+            except (json.JSONDecodeError, RecursionError, ValueError):
                 log.warning("%s:%d: unreadable row skipped (interrupted write?)", path, i + 1)
+                continue
+            why = row_problem(row, types) if types else (
+                None if isinstance(row, dict) else "expected a JSON object")
+            if why:
+                log.warning("%s:%d: row skipped: %s", path, i + 1, why)
+                continue
+            rows.append(row)
     return rows
+
+
+def check_out_dir(out: Path) -> Path:
+    """``--out`` must be a folder that can be written (created if missing): one line naming
+    the folder and the reason (a file in the way, a file above it, permission, read-only)."""
+    from ccdrake.io import check_writable
+
+    out = Path(out).expanduser()
+    if out.exists() and not out.is_dir():
+        raise ProblemError(f"--out {out}: is a file, not a folder; choose a folder for the sweep")
+    try:
+        check_writable(out / ROWS, what="sweep rows file (--out)")
+    except ProblemError as exc:
+        raise ProblemError(f"--out {out}: {exc}") from exc
+    return out
+
+
+@contextlib.contextmanager
+def sweep_lock(out: Path) -> Iterator[None]:
+    """Hold ``<out>/.bench.lock`` (an exclusive, non-blocking ``flock``, with this process's
+    pid written in it) for a whole sweep, so that two ``ccdrake bench`` runs cannot both write
+    one folder's rows. The kernel releases a lock whose process died, so a stale lock file is
+    taken over. Where ``flock`` is unavailable the pid in the file decides: a live pid refuses."""
+    import socket
+
+    path = Path(out) / LOCK
+    try:
+        fh = open(path, "a+")  # noqa: SIM115 - held for the whole sweep
+    except OSError as exc:
+        raise ProblemError(f"--out {out}: cannot create the lock file {path} ({exc.strerror})"
+                           ) from exc
+    try:
+        fh.seek(0)
+        owner = fh.read().strip()
+        try:
+            import fcntl
+
+            fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except (BlockingIOError, PermissionError):
+            raise ProblemError(
+                f"--out {out}: another `ccdrake bench` ({owner or 'pid unknown'}) is writing "
+                f"to this folder; wait for it to finish or choose another --out") from None
+        except (ImportError, OSError):  # no flock here: trust the pid when it is alive
+            pid = _lock_pid(owner)
+            if pid is not None and pid != os.getpid() and _pid_alive(pid):
+                raise ProblemError(f"--out {out}: another `ccdrake bench` ({owner}) is writing "
+                                   "to this folder; wait for it or choose another --out") from None
+        if owner:
+            log.info("%s: taking over a stale lock (%s)", path, owner)
+        fh.seek(0)
+        fh.truncate()
+        fh.write(f"pid {os.getpid()} on {socket.gethostname()}\n")
+        fh.flush()
+        yield
+    finally:
+        with contextlib.suppress(OSError, ValueError):
+            fh.seek(0)
+            fh.truncate()
+        fh.close()  # closing releases the flock
+
+
+def _lock_pid(owner: str) -> int | None:
+    parts = owner.split()
+    return int(parts[1]) if len(parts) >= 2 and parts[0] == "pid" and parts[1].isdigit() else None
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True
+    return True
 
 
 class _Writer:
@@ -357,16 +504,56 @@ def _has_pose_goal(packed: dict) -> bool:
     return isinstance(packed["scene"].get("goal"), dict)
 
 
-def _progress(total: int, enabled: bool | None, desc: str):
-    if enabled is None:
-        enabled = sys.stderr.isatty()
-    if not enabled:
+class _Progress:
+    """Progress of a sweep on stderr: a tqdm bar on a terminal, else (a log file, a pipe, CI)
+    one line per finished task with the elapsed time and an ETA from the mean task time."""
+
+    def __init__(self, total: int, desc: str, bar: bool) -> None:
+        self.total, self.desc, self.done = total, desc, 0
+        self.t0 = time.perf_counter()
+        self.bar = None
+        if bar:
+            try:
+                from tqdm import tqdm
+
+                self.bar = tqdm(total=total, desc=desc, unit="run", file=sys.stderr,
+                                dynamic_ncols=True)
+            except ImportError:  # pragma: no cover - the bench extra brings it
+                self.bar = None
+        if self.bar is None and total:
+            print(f"{desc}: {total} task(s) to run", file=sys.stderr, flush=True)
+
+    def update(self, row: dict) -> None:
+        self.done += 1
+        what = "ok" if row.get("success") else row.get("status")
+        t = row.get("time")
+        label = f"{row.get('method')} {row.get('problem')}: {what}" + (
+            f" ({t:.1f} s)" if isinstance(t, (int, float)) else "")
+        if self.bar is not None:
+            self.bar.update(1)
+            self.bar.set_postfix_str(label)
+            return
+        elapsed = time.perf_counter() - self.t0
+        eta = elapsed / self.done * (self.total - self.done)
+        print(f"[{self.desc} {self.done}/{self.total}] {label}; elapsed {_clock(elapsed)}, "
+              f"ETA {_clock(eta)}", file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _clock(seconds: float) -> str:
+    s = int(round(seconds))
+    return f"{s // 3600}:{s % 3600 // 60:02d}:{s % 60:02d}"
+
+
+def _progress(total: int, enabled: bool | None, desc: str) -> _Progress | None:
+    """None when ``enabled`` is False; a bar when it is True or stderr is a terminal; else
+    lines."""
+    if enabled is False:
         return None
-    try:
-        from tqdm import tqdm
-    except ImportError:  # pragma: no cover - the bench extra brings it
-        return None
-    return tqdm(total=total, desc=desc, unit="run", file=sys.stderr, dynamic_ncols=True)
+    return _Progress(total, desc, bar=bool(enabled) or sys.stderr.isatty())
 
 
 def run_bench(suites: Iterable[str] | list[Problem], methods: list[str], out_dir,
@@ -374,7 +561,6 @@ def run_bench(suites: Iterable[str] | list[Problem], methods: list[str], out_dir
               on_row: Callable[[dict], None] | None = None) -> list[dict]:
     """Run the sweep (see the module doc); returns every row in ``out_dir`` afterwards."""
     from ccdrake.bench.methods import parse_methods
-    from ccdrake.result import machine_info
 
     settings = settings or BenchSettings()
     methods = parse_methods(",".join(methods))
@@ -382,8 +568,14 @@ def run_bench(suites: Iterable[str] | list[Problem], methods: list[str], out_dir
         for m in methods:
             if family_of(m) == fam:
                 get_method(m, ov)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = check_out_dir(Path(out_dir))
+    with sweep_lock(out):
+        return _run_locked(suites, methods, out, settings, on_row)
+
+
+def _run_locked(suites, methods, out: Path, settings: BenchSettings, on_row) -> list[dict]:
+    from ccdrake.result import machine_info
+
     rows_path = out / ROWS
     existing = read_rows(rows_path)
     if existing and not settings.resume:
@@ -410,9 +602,7 @@ def run_bench(suites: Iterable[str] | list[Problem], methods: list[str], out_dir
             writer.write(row)
             new_rows.append(row)
             if bar is not None:
-                bar.update(1)
-                bar.set_postfix_str(f"{row['method']} {row['problem']}: "
-                                    f"{'ok' if row['success'] else row['status']}")
+                bar.update(row)
             if on_row is not None:
                 on_row(row)
     finally:
@@ -476,7 +666,7 @@ def _resolve_pose_goals(tasks: list[dict], out: Path, settings: BenchSettings,
     if not need:
         return tasks
     goals_path = out / GOALS
-    known = {g["problem"]: g for g in read_rows(goals_path)}
+    known = {g["problem"]: g for g in read_rows(goals_path, {"problem": str, "status": str})}
     todo = []
     for pid, t in need.items():
         if pid not in known:
@@ -491,7 +681,7 @@ def _resolve_pose_goals(tasks: list[dict], out: Path, settings: BenchSettings,
                 writer.write(g)
                 known[g["problem"]] = g
                 if bar is not None:
-                    bar.update(1)
+                    bar.update({"method": "ccdrake", **g})
         finally:
             writer.close()
             if bar is not None:

@@ -138,6 +138,9 @@ def load_suite(spec: str) -> list[Problem]:
     from ccdrake.scenes import example_names, generator_names, load
 
     spec = str(spec).strip()
+    if not spec:
+        raise ProblemError("empty SUITE ''; give NAME:SEEDS (tool-extraction:0-29), a "
+                           "MotionBenchMaker folder, a scene YAML or a shipped example")
     head, sep, tail = spec.rpartition(":")
     if sep and _SEEDS.match(tail) and head:
         base, sel = head, tail
@@ -162,6 +165,17 @@ def load_suite(spec: str) -> list[Problem]:
             raise ProblemError(f"suite {spec!r}: a shipped example takes no seeds")
         scene = load(base)
         return [Problem(base, base, spec, scene.seed, pack_scene(scene))]
+    looks_like_path = ("/" in base or "\\" in base or base.startswith(".")
+                       or path.suffix in (".yaml", ".yml"))
+    if looks_like_path and not path.exists():
+        raise ProblemError(
+            f"unknown suite {spec!r}: {path} does not exist (no such file or folder). For "
+            "MotionBenchMaker problems give the folder holding <family>_panda/ folders of "
+            "sceneNNNN.yaml + requestNNNN.yaml pairs (README, 'MotionBenchMaker data')"
+        )
+    if path.is_file():
+        raise ProblemError(f"unknown suite {spec!r}: {path} is a file but not a scene YAML "
+                           "(.yaml / .yml)")
     raise ProblemError(
         f"unknown suite {spec!r}: family {base!r} is neither a registered generator "
         f"({', '.join(gens)}), a shipped example ({', '.join(example_names())}), a scene YAML "

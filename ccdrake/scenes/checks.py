@@ -16,7 +16,7 @@ from ccdrake.errors import ProblemError
 from ccdrake.scenes.fields import show as _show
 from ccdrake.scenes.model import Scene
 
-__all__ = ["check_scene_states", "state_problems"]
+__all__ = ["check_scene_states", "goal_region_limit_problem", "state_problems"]
 
 
 def _describe(report: Any) -> tuple[bool, str]:
@@ -49,6 +49,40 @@ def _describe(report: Any) -> tuple[bool, str]:
     return False, "; ".join(parts)
 
 
+def goal_region_limit_problem(goal: Any, lower, upper, names=None) -> str | None:
+    """Why no configuration within the joint limits can satisfy a goal region, or None.
+
+    A goal set whose joint constraint ``[position - below, position + above]`` misses the
+    joint's limits ``[lower, upper]`` can never hold; when every alternative of the region has
+    such a constraint the goal is invalid (INVALID_GOAL), as a joint goal beyond its limit is.
+    The message names the goal set, the joint, its value with tolerances and the limits.
+    """
+    alternatives = getattr(goal, "alternatives", None)
+    if not alternatives:
+        return None
+    lower = np.asarray(lower, dtype=float).reshape(-1)
+    upper = np.asarray(upper, dtype=float).reshape(-1)
+    why = []
+    for i, gs in enumerate(alternatives):
+        bad = None
+        for c in gs.joints:
+            if c.index >= lower.size:
+                continue
+            lo, hi = c.position - c.below, c.position + c.above
+            if hi < lower[c.index] - 1e-9 or lo > upper[c.index] + 1e-9:
+                name = c.name or (names[c.index] if names is not None else "")
+                label = f"joint {c.index + 1}" + (f" ({name})" if name else "")
+                which = repr(gs.name) if gs.name else str(i + 1)
+                bad = (f"goal set {which}: {label} = {c.position:.6g} "
+                       f"(-{c.below:.3g}/+{c.above:.3g}) is outside its limits "
+                       f"[{lower[c.index]:.6g}, {upper[c.index]:.6g}]")
+                break
+        if bad is None:
+            return None
+        why.append(bad)
+    return "the goal region cannot be reached within the joint limits: " + "; ".join(why)
+
+
 def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
     """What is wrong with the scene's start and goal: joint limits, then collisions.
 
@@ -66,6 +100,10 @@ def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
     robot = build_robot(dataclasses.replace(scene, attached=None))
     lower = np.asarray(robot.lower, dtype=float).reshape(-1)
     upper = np.asarray(robot.upper, dtype=float).reshape(-1)
+    if scene.free_goal:
+        why = goal_region_limit_problem(scene.goal, lower, upper)
+        if why:
+            problems.append(f"key 'goal': {why}")
     for label, q in states:
         for j in np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9)):
             problems.append(

@@ -48,6 +48,8 @@ from ccdrake.scenes.registry import register_generator
 log = logging.getLogger(__name__)
 
 NAME = "maze"
+#: Largest maze side the generator builds (a 40 x 40 maze already has 3760 waypoints).
+MAX_CELLS = 40
 
 __all__ = ["MazeLayout", "generate", "maze_layout", "maze_scene", "planner_block", "route"]
 
@@ -204,7 +206,10 @@ def maze_scene(
     planner : the scene's ``planner`` block (settings overrides); None gives `planner_block`.
     """
     seed = 0 if seed is None else _check_int("seed", seed, 0)
-    n = _check_int("cells", cells, 2)
+    n = _check_int("cells", cells, 3 if ends_along_x else 2)  # 2 x 2 has no one-door ends
+    if n > MAX_CELLS:  # T grows as cells^2 (WAYPOINTS_PER_CELL): bound it before generating
+        raise ProblemError(f"maze: cells must be <= {MAX_CELLS} (T = {WAYPOINTS_PER_CELL} "
+                           f"cells^2 waypoints); got {cells!r}")
     c = _check_pos("cell", cell)
     w = _check_pos("wall", wall)
     h = _check_pos("height", height)

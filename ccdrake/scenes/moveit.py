@@ -39,6 +39,7 @@ import numpy as np
 from ccdrake.cache import entry_is_valid, entry_lock, write_entry
 from ccdrake.errors import ProblemError
 from ccdrake.scenes.checks import check_scene_states
+from ccdrake.scenes.fields import check_keys as _check_keys
 from ccdrake.scenes.fields import fail as _fail
 from ccdrake.scenes.fields import is_number as _is_number
 from ccdrake.scenes.fields import show as _show
@@ -80,6 +81,61 @@ MESH_CACHE = "moveit_meshes"
 _PRIMITIVE_CODES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}
 ENV_MBM_DIR = "CCDRAKE_MBM_DIR"
 
+#: The fields of each message this loader reads (moveit_msgs, shape_msgs, geometry_msgs,
+#: sensor_msgs, std_msgs; MoveIt 1 and MoveIt 2 names). A key outside its message's fields is
+#: an error naming the file and the key: a misspelt ``wrold`` or ``collision_object`` would
+#: otherwise plan with no obstacles. Fields that do not change the geometry are accepted and
+#: ignored (see the module doc).
+MESSAGE_FIELDS: dict[str, tuple[str, ...]] = {
+    "PlanningScene": ("name", "robot_state", "robot_model_name", "fixed_frame_transforms",
+                      "allowed_collision_matrix", "link_padding", "link_scale", "object_colors",
+                      "world", "is_diff"),
+    "RobotState": ("joint_state", "multi_dof_joint_state", "attached_collision_objects",
+                   "is_diff"),
+    "JointState": ("header", "name", "position", "velocity", "effort"),
+    "MultiDOFJointState": ("header", "joint_names", "transforms", "twist", "wrench"),
+    "Header": ("seq", "stamp", "frame_id"),
+    "Transform": ("translation", "rotation"),
+    "TransformStamped": ("header", "child_frame_id", "transform"),
+    "PlanningSceneWorld": ("collision_objects", "octomap"),
+    "OctomapWithPose": ("header", "origin", "octomap"),
+    "Octomap": ("header", "binary", "id", "resolution", "data"),
+    "CollisionObject": ("header", "pose", "id", "type", "primitives", "primitive_poses", "meshes",
+                        "mesh_poses", "planes", "plane_poses", "subframe_names", "subframe_poses",
+                        "operation"),
+    "SolidPrimitive": ("type", "dimensions", "polygon"),
+    "Mesh": ("triangles", "vertices"),
+    "MeshTriangle": ("vertex_indices",),
+    "Pose": ("position", "orientation"),
+    "AttachedCollisionObject": ("link_name", "object", "touch_links", "detach_posture", "weight"),
+    "MotionPlanRequest": ("workspace_parameters", "start_state", "goal_constraints",
+                          "path_constraints", "trajectory_constraints", "reference_trajectories",
+                          "pipeline_id", "planner_id", "group_name", "num_planning_attempts",
+                          "allowed_planning_time", "max_velocity_scaling_factor",
+                          "max_acceleration_scaling_factor", "cartesian_speed_end_effector_link",
+                          "cartesian_speed_limited_link", "max_cartesian_speed"),
+    "Constraints": ("name", "joint_constraints", "position_constraints",
+                    "orientation_constraints", "visibility_constraints"),
+    "JointConstraint": ("joint_name", "position", "tolerance_above", "tolerance_below", "weight"),
+    "PositionConstraint": ("header", "link_name", "target_point_offset", "constraint_region",
+                           "weight"),
+    "BoundingVolume": ("primitives", "primitive_poses", "meshes", "mesh_poses"),
+    "OrientationConstraint": ("header", "orientation", "link_name", "absolute_x_axis_tolerance",
+                              "absolute_y_axis_tolerance", "absolute_z_axis_tolerance",
+                              "parameterization", "weight"),
+}
+#: Top-level keys of a ccdrake scene YAML that are no PlanningScene field: a file with them is
+#: a ccdrake scene passed where MoveIt messages were expected.
+_CCDRAKE_SCENE_KEYS = ("robot", "obstacles", "start", "goal", "attached", "safe_distance")
+
+
+def _fields(ctx: str, key: str, msg: Any, message: str) -> Mapping:
+    """``msg`` (a mapping, None = empty) whose keys are all fields of ``message``."""
+    if msg is None:
+        return {}
+    _check_keys(ctx, key, msg, MESSAGE_FIELDS[message])
+    return msg
+
 def franka_link_poses(q: np.ndarray, finger_opening: float = 0.04) -> dict[str, np.ndarray]:
     """Forward kinematics of the Franka Panda: link name -> (4, 4) X_BL (B = panda_link0),
     from the project's model file through a MultibodyPlant (`ccdrake.robots.franka.link_poses`)."""
@@ -113,7 +169,8 @@ def _mapping(ctx: str, key: str, value: Any) -> Mapping:
 
 def _frame_id(ctx: str, key: str, msg: Any) -> str:
     """``msg.header.frame_id`` ("" when absent); ``key`` is the message's key path."""
-    header = _mapping(ctx, f"{key}.header", _get(ctx, key, msg, "header"))
+    header = _fields(ctx, f"{key}.header", _mapping(ctx, f"{key}.header",
+                                                   _get(ctx, key, msg, "header")), "Header")
     frame = header.get("frame_id", "")
     if frame is None:
         return ""
@@ -146,6 +203,7 @@ def _numbers(ctx: str, key: str, value: Any, n: int | None = None, names=None) -
         missing = [k for k in names if k not in value]
         if missing:
             raise _fail(ctx, key, f"expected keys {list(names)} (missing {missing})", value)
+        _check_keys(ctx, key, value, tuple(names))
         value = [value[k] for k in names]
     if not isinstance(value, (list, tuple)) or (n is not None and len(value) != n):
         raise _fail(ctx, key, f"expected {n if n is not None else 'a list of'} numbers", value)
@@ -161,6 +219,7 @@ def _msg_pose(ctx: str, key: str, value: Any) -> np.ndarray:
     """geometry_msgs/Pose (position + orientation, lists or x/y/z/w mappings) -> (4, 4)."""
     if value is None:
         return np.eye(4)
+    _fields(ctx, key, value, "Pose")
     p = _numbers(ctx, f"{key}.position", _get(ctx, key, value, "position", [0, 0, 0]), 3, "xyz")
     o = _get(ctx, key, value, "orientation", [0, 0, 0, 1])
     if isinstance(o, Mapping):
@@ -171,6 +230,7 @@ def _msg_pose(ctx: str, key: str, value: Any) -> np.ndarray:
 
 def _msg_transform(ctx: str, key: str, value: Any) -> np.ndarray:
     """geometry_msgs/Transform (translation + rotation) -> (4, 4)."""
+    _fields(ctx, key, value, "Transform")
     t = _numbers(
         ctx, f"{key}.translation", _get(ctx, key, value, "translation", [0, 0, 0]), 3, "xyz"
     )
@@ -181,6 +241,7 @@ def _msg_transform(ctx: str, key: str, value: Any) -> np.ndarray:
 
 
 def _primitive(ctx: str, key: str, prim: Any):
+    _fields(ctx, key, prim, "SolidPrimitive")
     kind = _get(ctx, key, prim, "type", required=True)
     if isinstance(kind, int) and not isinstance(kind, bool):
         kind = _PRIMITIVE_CODES.get(kind, kind)
@@ -206,6 +267,7 @@ def _primitive(ctx: str, key: str, prim: Any):
 
 def _mesh(ctx: str, key: str, mesh: Any, cache: Path | None) -> MeshShape:
     """shape_msgs/Mesh -> OBJ file in the cache, named by a hash of its content."""
+    _fields(ctx, key, mesh, "Mesh")
     raw_v = _list(ctx, f"{key}.vertices", _get(ctx, key, mesh, "vertices", required=True))
     raw_t = _list(ctx, f"{key}.triangles", _get(ctx, key, mesh, "triangles", required=True))
     if len(raw_v) < 3 or not raw_t:
@@ -220,6 +282,8 @@ def _mesh(ctx: str, key: str, mesh: Any, cache: Path | None) -> MeshShape:
     )
     tris = []
     for i, t in enumerate(raw_t):
+        if isinstance(t, Mapping):
+            _fields(ctx, f"{key}.triangles[{i}]", t, "MeshTriangle")
         idx = t.get("vertex_indices") if isinstance(t, Mapping) else t
         if (
             not isinstance(idx, (list, tuple))
@@ -269,6 +333,7 @@ def _object_shapes(
     ctx: str, key: str, obj: Any, cache: Path | None
 ) -> list[tuple[Any, np.ndarray]]:
     """All (shape, X_object_shape) of a CollisionObject, composed with its ``pose`` if any."""
+    _fields(ctx, key, obj, "CollisionObject")
     op = _get(ctx, key, obj, "operation", 0)
     if op not in (0, "ADD", "add", b"\x00"):
         raise _fail(ctx, f"{key}.operation", "only ADD (0) collision objects are supported", op)
@@ -316,6 +381,7 @@ def _read_mapping(path: Path, what: str) -> Mapping:
 def _joint_state(ctx: str, key: str, js: Any) -> dict[str, float]:
     if js is None:
         return {}
+    _fields(ctx, key, js, "JointState")
     names = _list(ctx, f"{key}.name", _get(ctx, key, js, "name"))
     pos = _list(ctx, f"{key}.position", _get(ctx, key, js, "position"))
     if len(names) != len(pos):
@@ -338,7 +404,9 @@ def _joint_state(ctx: str, key: str, js: Any) -> dict[str, float]:
 def _base_pose(ctx: str, scene_msg: Mapping) -> np.ndarray:
     """X_WB, the robot base in the world, from the virtual joint of ``robot_state``."""
     state = _mapping(ctx, "robot_state", scene_msg.get("robot_state"))
-    mdj = _mapping(ctx, "robot_state.multi_dof_joint_state", state.get("multi_dof_joint_state"))
+    mdj = _fields(ctx, "robot_state.multi_dof_joint_state",
+                  _mapping(ctx, "robot_state.multi_dof_joint_state",
+                           state.get("multi_dof_joint_state")), "MultiDOFJointState")
     if not mdj:
         return np.eye(4)
     transforms = _list(ctx, "robot_state.multi_dof_joint_state.transforms", mdj.get("transforms"))
@@ -361,6 +429,7 @@ def _fixed_frames(ctx: str, scene_msg: Mapping) -> dict[str, np.ndarray]:
         _list(ctx, "fixed_frame_transforms", scene_msg.get("fixed_frame_transforms"))
     ):
         key = f"fixed_frame_transforms[{i}]"
+        _fields(ctx, key, t, "TransformStamped")
         child = _get(ctx, key, t, "child_frame_id", required=True)
         parent = _frame_id(ctx, key, t)
         if parent not in frames:
@@ -424,6 +493,15 @@ def from_moveit(
         )
     scene_msg = _read_mapping(scene_path, "moveit_msgs/PlanningScene")
     request = _read_mapping(request_path, "moveit_msgs/MotionPlanRequest")
+    for ctx, msg, what in ((sctx, scene_msg, "PlanningScene"),
+                           (rctx, request, "MotionPlanRequest")):
+        _not_a_ccdrake_scene(ctx, msg, what)
+        _fields(ctx, "", msg, what)
+    for k in ("path_constraints", "trajectory_constraints"):
+        if request.get(k) and any(request[k].values() if isinstance(request[k], Mapping)
+                                  else [True]):
+            raise _fail(rctx, k, "path and trajectory constraints are not supported (the "
+                        "planner would ignore them)", request[k])
     cache = Path(mesh_cache) if mesh_cache is not None else None
 
     model = scene_msg.get("robot_model_name")
@@ -458,12 +536,28 @@ def from_moveit(
     return scene
 
 
+def _not_a_ccdrake_scene(ctx: str, msg: Mapping, what: str) -> None:
+    """A ccdrake scene YAML where a MoveIt message was expected: say so, not 'unknown key'."""
+    ours = [k for k in _CCDRAKE_SCENE_KEYS if k in msg]
+    if len(ours) >= 2:
+        raise ProblemError(
+            f"{ctx}: a ccdrake scene YAML (keys {ours}), not a moveit_msgs/{what}: plan it "
+            "without --request (`ccdrake plan SCENE.yaml`); --request takes a MoveIt "
+            "PlanningScene plus a MotionPlanRequest"
+        )
+
+
 def _start_state(sctx: str, rctx: str, scene_msg, request):
     """(robot_state, start_state messages, arm start (7,), finger opening) from the scene's
     robot state, overridden joint by joint by the request's start state."""
-    robot_state = _mapping(sctx, "robot_state", scene_msg.get("robot_state"))
+    robot_state = _fields(sctx, "robot_state",
+                          _mapping(sctx, "robot_state", scene_msg.get("robot_state")), "RobotState")
     joints = _joint_state(sctx, "robot_state.joint_state", robot_state.get("joint_state"))
-    start_msg = _mapping(rctx, "start_state", request.get("start_state"))
+    start_msg = _fields(rctx, "start_state",
+                        _mapping(rctx, "start_state", request.get("start_state")), "RobotState")
+    _fields(rctx, "start_state.multi_dof_joint_state",
+            _mapping(rctx, "start_state.multi_dof_joint_state",
+                     start_msg.get("multi_dof_joint_state")), "MultiDOFJointState")
     joints.update(_joint_state(rctx, "start_state.joint_state", start_msg.get("joint_state")))
     missing = [j for j in ARM_JOINTS if j not in joints]
     if missing:
@@ -481,9 +575,13 @@ def _start_state(sctx: str, rctx: str, scene_msg, request):
 def _world_obstacles(sctx: str, scene_msg, frames_base, X_WB, link_poses, cache):
     """The world's collision objects as Obstacles in the base frame (one per primitive or
     mesh, ids ``oid/k`` when an object has several), and a map id -> key for duplicates."""
-    world = _mapping(sctx, "world", scene_msg.get("world"))
-    octo = _mapping(sctx, "world.octomap", world.get("octomap"))
-    if _mapping(sctx, "world.octomap.octomap", octo.get("octomap")).get("data"):
+    world = _fields(sctx, "world", _mapping(sctx, "world", scene_msg.get("world")),
+                    "PlanningSceneWorld")
+    octo = _fields(sctx, "world.octomap", _mapping(sctx, "world.octomap", world.get("octomap")),
+                   "OctomapWithPose")
+    octomap = _fields(sctx, "world.octomap.octomap",
+                      _mapping(sctx, "world.octomap.octomap", octo.get("octomap")), "Octomap")
+    if octomap.get("data"):
         raise _fail(sctx, "world.octomap",
                     "octomaps are not supported; convert them to boxes or meshes", "<octomap data>")
     obstacles: list[Obstacle] = []
@@ -516,6 +614,8 @@ def _attached_object(sctx: str, rctx: str, robot_state, start_msg, seen, frames_
                      state.get("attached_collision_objects"))
         for i, aco in enumerate(acos):
             okey = f"{root_key}.attached_collision_objects[{i}].object"
+            _fields(ctx, f"{root_key}.attached_collision_objects[{i}]", aco,
+                    "AttachedCollisionObject")
             obj = _get(ctx, f"{root_key}.attached_collision_objects[{i}]", aco, "object",
                        required=True)
             aid = _object_id(ctx, f"{okey}.id", _get(ctx, okey, obj, "id", required=True))
@@ -620,10 +720,12 @@ def _goal_set(ctx, key, g, frames, X_WB, link_poses) -> GoalSet:
     """One moveit_msgs/Constraints message -> GoalSet (all of its constraints must hold)."""
     if not isinstance(g, Mapping):
         raise _fail(ctx, key, "expected a moveit_msgs/Constraints mapping", g)
+    _fields(ctx, key, g, "Constraints")
     joints: list[JointConstraint] = []
     seen: set[str] = set()
     for i, c in enumerate(_list(ctx, f"{key}.joint_constraints", g.get("joint_constraints"))):
         k = f"{key}.joint_constraints[{i}]"
+        _fields(ctx, k, c, "JointConstraint")
         jn = _get(ctx, k, c, "joint_name", required=True)
         pos = _get(ctx, k, c, "position", required=True)
         if jn in FINGER_JOINTS:
@@ -672,10 +774,13 @@ def _position_constraint(ctx, key, pc, frames, X_WB, link_poses) -> PositionCons
     """MoveIt semantics: the point ``target_point_offset`` of the link (in the link frame, so
     rotated with the link) lies inside one of the region's primitives (each at its pose in the
     constraint's header frame)."""
+    _fields(ctx, key, pc, "PositionConstraint")
     link = _link(ctx, key, pc)
     offset = _numbers(ctx, f"{key}.target_point_offset",
                       _get(ctx, key, pc, "target_point_offset", [0, 0, 0]), 3, "xyz")
-    region = _mapping(ctx, f"{key}.constraint_region", _get(ctx, key, pc, "constraint_region"))
+    region = _fields(ctx, f"{key}.constraint_region",
+                     _mapping(ctx, f"{key}.constraint_region",
+                              _get(ctx, key, pc, "constraint_region")), "BoundingVolume")
     if _list(ctx, f"{key}.constraint_region.meshes", region.get("meshes")):
         raise _fail(ctx, f"{key}.constraint_region.meshes",
                     "mesh regions are not supported; use box, sphere or cylinder primitives",
@@ -702,6 +807,7 @@ def _position_constraint(ctx, key, pc, frames, X_WB, link_poses) -> PositionCons
 
 
 def _orientation_constraint(ctx, key, oc, frames, X_WB, link_poses) -> OrientationConstraint:
+    _fields(ctx, key, oc, "OrientationConstraint")
     link = _link(ctx, key, oc)
     o = _get(ctx, key, oc, "orientation", required=True)
     if isinstance(o, Mapping):

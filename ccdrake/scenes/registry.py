@@ -84,6 +84,33 @@ def get_generator(name: str) -> Generator | None:
     return _GENERATORS.get(name)
 
 
+def _check_param_types(name: str, fn: Generator, params: dict) -> None:
+    """Each parameter has the kind of its default: a bool default takes only True/False (not
+    ``"sideways"``, which is truthy), an int default an integer, a float default a finite
+    number. Parameters whose default is None or a sequence are left to the generator."""
+    import math
+
+    sig = inspect.signature(fn).parameters
+    for key, value in params.items():
+        p = sig.get(key)
+        if p is None or p.default is inspect.Parameter.empty:
+            continue
+        d = p.default
+        if isinstance(d, bool):
+            ok, want = isinstance(value, bool), "true or false"
+        elif isinstance(d, int):
+            ok, want = isinstance(value, int) and not isinstance(value, bool), "an integer"
+        elif isinstance(d, float):
+            ok = (isinstance(value, (int, float)) and not isinstance(value, bool)
+                  and math.isfinite(value))
+            want = "a finite number"
+        else:
+            continue
+        if not ok:
+            raise ProblemError(f"generator {name!r}: parameter {key!r} must be {want} "
+                               f"(default {d!r}); got {value!r}")
+
+
 def generate(name: str, seed: int | None = None, **params) -> Scene:
     """Run generator ``name`` with ``seed`` and keyword ``params``; checks that it returned a
     Scene. A parameter the generator does not take raises ProblemError naming it."""
@@ -101,6 +128,7 @@ def generate(name: str, seed: int | None = None, **params) -> Scene:
                 f"generator {name!r}: bad parameters {sorted(params)} ({exc}); "
                 f"it takes {known}"
             ) from exc
+        _check_param_types(name, fn, params)
     scene = fn(seed, **params) if params else fn(seed)
     if not isinstance(scene, Scene):
         raise ProblemError(f"generator {name!r} must return a Scene; got {type(scene).__name__}")

@@ -136,6 +136,13 @@ def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bo
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
+def parse_yaml_text(text: str) -> Any:
+    """One YAML value as scene files read it (``45e-2`` and ``1e-5`` are numbers; duplicate
+    keys are errors): for command-line values such as ``--param`` and ``--set``. Raises
+    ``yaml.YAMLError`` on bad syntax (the caller names the option)."""
+    return yaml.load(text, Loader=_Loader)
+
+
 def read_yaml(path: str | Path) -> Any:
     """Parse a YAML file; syntax errors and duplicate keys raise ProblemError naming the file."""
     path = Path(path)
