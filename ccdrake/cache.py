@@ -41,13 +41,14 @@ ENV_VAR = "CCDRAKE_CACHE_DIR"
 
 
 def cache_root() -> Path:
-    """The cache root folder (not created)."""
+    """The cache root folder (not created), always an absolute path (a relative
+    ``$CCDRAKE_CACHE_DIR`` is read against the current folder)."""
     env = os.environ.get(ENV_VAR, "").strip()
-    if env:
-        return Path(env).expanduser()
+    if env:  # a relative value is taken against the current folder, once, here
+        return Path(os.path.abspath(Path(env).expanduser()))
     xdg = os.environ.get("XDG_CACHE_HOME", "").strip()
     if xdg:
-        return Path(xdg).expanduser() / "ccdrake"
+        return Path(os.path.abspath(Path(xdg).expanduser())) / "ccdrake"
     return Path.home() / ".cache" / "ccdrake"
 
 

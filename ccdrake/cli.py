@@ -26,6 +26,7 @@ EXIT_OK = 0
 EXIT_INPUT = 2
 EXIT_WRITE = 3
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report a Ctrl-C
+EXIT_PIPE = 141  # 128 + SIGPIPE: the reader of stdout closed it (``| head``)
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,8 @@ def _run_decompose(args: argparse.Namespace) -> int:
     settings = DecompositionSettings(threshold=args.threshold,
                                      max_convex_hull=args.max_convex_hull, seed=args.seed,
                                      piece_margin=args.margin, verbose=args.verbose)
+    if args.cache_dir is not None:  # asked for by name: refuse it rather than ignore it
+        _check_cache_dir(args.cache_dir)
     t0 = time.perf_counter()
     objects = decompose_mesh(args.mesh, settings, args.cache_dir, use_cache=not args.no_cache,
                              scale=args.scale)
@@ -93,6 +96,22 @@ def _run_decompose(args: argparse.Namespace) -> int:
         paths = write_obj(objects, args.out)
         print(f"wrote {len(paths)} OBJ file(s) to {args.out}")
     return EXIT_OK
+
+
+def _check_cache_dir(folder: str) -> None:
+    """``--cache-dir`` must be a folder that exists or can be created."""
+    from pathlib import Path
+
+    from ccdrake.errors import ProblemError
+    from ccdrake.io import check_writable
+
+    p = Path(folder).expanduser()
+    if p.exists() and not p.is_dir():
+        raise ProblemError(f"--cache-dir {folder}: is a file, not a folder")
+    try:
+        check_writable(p / "probe", what="decomposition cache (--cache-dir)")
+    except ProblemError as exc:
+        raise ProblemError(f"--cache-dir {folder}: {exc}") from exc
 
 
 def format_decomposition(mesh: str, objects, seq, seconds: float) -> str:
@@ -377,8 +396,13 @@ def _add_view(p: argparse.ArgumentParser) -> None:
 def _run_view(args: argparse.Namespace) -> int:
     from ccdrake.viz import view_result
 
+    def announce(url: str) -> None:
+        print(f"playback of {args.result}: open {url} in a browser (Open Controls -> "
+              "Animations: play, pause, speed); press Ctrl-C here to stop", file=sys.stderr,
+              flush=True)
+
     view_result(args.result, html=args.html, wait=args.html is None,
-                show_interpolation=not args.no_interpolation)
+                show_interpolation=not args.no_interpolation, on_url=announce)
     if args.html:
         print(f"playback: {args.html}")
     return EXIT_OK
@@ -503,8 +527,22 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:  # a second Ctrl-C during a plan, or one elsewhere
         print(f"ccdrake {args.command}: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenPipeError:  # `ccdrake validate R | head -c 10`: the reader left; stop quietly
+        _silence_stdout()
+        return EXIT_PIPE
     finally:
         undo_logging()
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush does not raise again."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # no real stdout (pytest's capture)
+        pass
 
 
 def _one_line(exc: BaseException) -> str:

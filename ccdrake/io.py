@@ -159,11 +159,28 @@ def check_mesh_file(path: str | os.PathLike, what: str | None = None) -> None:
         raise ProblemError(f"{lead}cannot read the mesh file {p} ({exc.strerror})") from exc
     if not head:
         raise ProblemError(f"{lead}{p} is not a mesh (the file is empty)")
-    if p.suffix.lower() in TEXT_MESH_SUFFIXES:
-        text = head.decode("utf-8", errors="replace")
-        odd = sum(1 for c in text if c == "\ufffd" or (ord(c) < 32 and c not in "\t\n\r\f\v"))
-        if "\x00" in text or odd > 0.3 * len(text):
+    suffix = p.suffix.lower()
+    if suffix in TEXT_MESH_SUFFIXES and _binary(head):
+        raise ProblemError(f"{lead}{p} is not a mesh (binary data in a {suffix} file, which "
+                           "should be text)")
+    if suffix == ".stl":
+        # Binary STL: 80-byte header, uint32 triangle count, 50 bytes per triangle. Anything
+        # else must be ASCII STL ("solid ..."), i.e. text. (Checked here: trimesh would guess
+        # at the text encoding and report a missing optional module instead.)
+        size = p.stat().st_size
+        count = int.from_bytes(head[80:84], "little") if len(head) >= 84 else -1
+        if size != 84 + 50 * count and (not head.lstrip().lower().startswith(b"solid")
+                                        or _binary(head)):
             raise ProblemError(
-                f"{lead}{p} is not a mesh (binary data in a {p.suffix.lower()} file, which "
-                f"should be text)"
-            )
+                f"{lead}{p} is not a mesh (neither ASCII STL, which starts with 'solid', nor "
+                f"binary STL: {size} bytes, where a binary STL of its stated {max(count, 0)} "
+                f"triangles has {84 + 50 * max(count, 0)})")
+    if suffix == ".ply" and not head.startswith(b"ply"):
+        raise ProblemError(f"{lead}{p} is not a mesh (a PLY file starts with 'ply')")
+
+
+def _binary(head: bytes) -> bool:
+    """A NUL byte, or more than 30 % of the bytes neither printable nor UTF-8 text."""
+    text = head.decode("utf-8", errors="replace")
+    odd = sum(1 for c in text if c == "\ufffd" or (ord(c) < 32 and c not in "\t\n\r\f\v"))
+    return "\x00" in text or odd > 0.3 * len(text)

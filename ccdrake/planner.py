@@ -39,7 +39,7 @@ from ccdrake.program import PathProblem
 from ccdrake.result import PlanStatus, Result, StageRecord
 from ccdrake.scenes.model import GoalRegion, Scene
 from ccdrake.sequence import leaf_sequence
-from ccdrake.settings import check_fields, settings_from_dict
+from ccdrake.settings import MAX_WAYPOINTS, check_fields, check_problem_size, settings_from_dict
 from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.sqp import Sqp, SQPSettings, SqpStatus
 
@@ -153,7 +153,10 @@ class PlanSettings:
             if not cond:
                 raise SettingsError(f"PlanSettings.{key} must be {what}; got {value!r}")
 
-        need(self.waypoints >= 3, "waypoints", self.waypoints, ">= 3")
+        need(3 <= self.waypoints <= MAX_WAYPOINTS, "waypoints", self.waypoints,
+             f"in [3, {MAX_WAYPOINTS}] (ccdrake.settings.MAX_WAYPOINTS)")
+        need(self.max_waypoints <= MAX_WAYPOINTS, "max_waypoints", self.max_waypoints,
+             f"<= {MAX_WAYPOINTS}")
         need(self.max_step is None or self.max_step > 0, "max_step", self.max_step, "None or > 0 m")
         need(0 < self.step_fill <= 1, "step_fill", self.step_fill, "in (0, 1]")
         need(self.max_waypoints >= self.waypoints, "max_waypoints", self.max_waypoints,
@@ -239,6 +242,9 @@ def plan(scene: Scene | str | os.PathLike, settings: PlanSettings | Mapping | No
             f"plan: settings must be a PlanSettings, a dict of settings or None; got "
             f"{type(settings).__name__} {settings!r:.80}"
         )
+    if progress is not None and not callable(progress):
+        raise SettingsError(f"plan: progress must be a callable taking a dict, or None; got "
+                            f"{type(progress).__name__} {progress!r:.80}")
     if scene.planner:
         settings = PlanSettings.from_dict(scene.planner, base=settings,
                                           source=scene.source or scene.name or "scene",
@@ -305,6 +311,14 @@ class _Planner:
         early = self._setup()
         if early is not None:
             return early
+        if self.progress is not None:  # the first line a user sees: set-up is done (issue 20)
+            seq = self.seq
+            self.progress({"kind": "setup", "leaf_set": None, "alpha": 0.0, "status": "ready",
+                           "time": self.elapsed(), "iterations": 0, "violation": 0.0,
+                           "elapsed": self.elapsed(), "skipped": False,
+                           "waypoints": self.problem.T, "objects": len(self.objects),
+                           "initial": len(self.objects) if seq is None else len(seq.initial),
+                           "leaf_sets": 0 if seq is None else len(seq.leaf_sets)})
         problem, seq, robot = self.problem, self.seq, self.robot
         X = self._initial_path(problem)
         n_all = len(self.objects)
@@ -488,6 +502,7 @@ class _Planner:
     def _problem(self, T: int) -> PathProblem:
         """The program of T waypoints on the scene's robot and collision model."""
         s = self.s
+        check_problem_size(T, self.robot.n_dof, source="PlanSettings")  # before allocating
         return PathProblem(
             self.scene, self.robot, self.col, T, self.d_hat, midpoints=s.midpoints, end_ramp=s.end_ramp,
             path_length_weight=s.path_length_weight, path_length_frame=s.path_length_frame,

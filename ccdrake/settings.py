@@ -264,3 +264,35 @@ def settings_from_dict(cls: type, values: Any, *, base: Any = None, source: str 
         raise type(exc)(f"{source}: {label}{text}") from exc
     except (TypeError, ValueError, ArithmeticError) as exc:  # a class without check_fields
         raise SettingsError(f"{source}: {label}{cls.__name__}: {exc}") from exc
+
+
+#: Most waypoints a plan may have (PlanSettings.waypoints, max_waypoints and the path after
+#: densification): a 40 x 40 maze needs 3760.
+MAX_WAYPOINTS = 4096
+#: Fraction of the machine's memory the program's arrays may take.
+MEMORY_FRACTION = 0.5
+
+
+def physical_memory() -> int | None:
+    """Bytes of physical memory, None when the platform does not say."""
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE")) * int(os.sysconf("SC_PHYS_PAGES"))
+    except (AttributeError, ValueError, OSError):
+        return None
+
+
+def check_problem_size(T: int, n_dof: int, source: str = "planner") -> None:
+    """Refuse, before allocating, a program of T waypoints of n_dof joints whose arrays would
+    not fit: the smoothness Hessian of eq. (7) is handed to Drake as a dense (T n)^2 matrix of
+    float64 (with a few working copies), so the estimate is 3 x 8 (T n)^2 bytes. SettingsError
+    naming ``waypoints``, T, the estimate and the memory."""
+    need = 3 * 8 * (int(T) * int(n_dof)) ** 2
+    mem = physical_memory()
+    if T > MAX_WAYPOINTS:
+        raise SettingsError(f"{source}: waypoints: T = {T} exceeds the bound of {MAX_WAYPOINTS} "
+                            "waypoints (ccdrake.settings.MAX_WAYPOINTS)")
+    if mem is not None and need > MEMORY_FRACTION * mem:
+        raise SettingsError(
+            f"{source}: waypoints: T = {T} waypoints of {n_dof} joints need about "
+            f"{need / 2**30:.1f} GiB for the program, more than {MEMORY_FRACTION:.0%} of this "
+            f"machine's {mem / 2**30:.1f} GiB; use fewer waypoints")

@@ -976,6 +976,12 @@ _CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 def validator_for(scene, robot: RobotModel | None = None) -> Validator:
     """The cached `Validator` of a scene (rebuilt when a different robot model is given)."""
+    from ccdrake.scenes.model import Scene
+
+    if not isinstance(scene, Scene):  # a name or file is not loaded here: say how to
+        hint = f" (load it first: ccdrake.load_scene({scene!r}))" if isinstance(scene, str) else ""
+        raise ProblemError(f"validate: scene must be a ccdrake Scene{hint}; got "
+                           f"{type(scene).__name__} {str(scene)[:80]!r}")
     v = _CACHE.get(scene)
     if v is None or (robot is not None and v.robot is not robot):
         v = Validator(scene, robot)

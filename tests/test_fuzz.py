@@ -408,6 +408,133 @@ test_set_override_fuzz = _override_test(FAST)
 test_set_override_fuzz_long = pytest.mark.slow(_override_test(SLOW))
 
 
+# ---------------------------------------------------------------------------- probe corpus
+# Hostile command lines of issue 20 ("raw tracebacks and hangs"): each must exit 2 with ONE line
+# on stderr that names the file, key or value, before any planning. A probe is (id, a function
+# (tmp_path, result file) -> argv, the texts the line must contain).
+def _garbage(path: Path, n: int = 3000) -> Path:
+    path.write_bytes(np.random.default_rng(7).integers(0, 256, n, dtype=np.uint8).tobytes())
+    return path
+
+
+def _scene_with_mesh(tmp: Path, mesh: Path) -> Path:
+    d = yaml.safe_load((DATA / "car_gap.yaml").read_text())
+    d["obstacles"].append({"id": "junk", "shape": {"type": "mesh", "file": str(mesh)},
+                           "pose": {"position": [3.0, 3.0, 0.0]}})
+    f = tmp / "with_mesh.yaml"
+    f.write_text(yaml.safe_dump(d))
+    return f
+
+
+def _huge_mesh(tmp: Path) -> Path:
+    import trimesh
+
+    f = tmp / "ico81920.obj"
+    trimesh.creation.icosphere(subdivisions=6, radius=0.05).export(str(f))  # 81,920 faces
+    return f
+
+
+def _null_in_path(tmp: Path, result: Path) -> Path:
+    d = json.loads(result.read_text())
+    d["path"][4][2] = None
+    f = tmp / "null.json"
+    f.write_text(json.dumps(d))
+    return f
+
+
+def _folder(tmp: Path) -> Path:
+    f = tmp / "meshes.obj"  # a folder with a mesh's name
+    f.mkdir()
+    return f
+
+
+def _a_file(tmp: Path) -> Path:
+    f = tmp / "a_file"
+    f.write_text("x")
+    return f
+
+
+PROBES = [
+    ("bench --out a file", lambda t, r: ["bench", "car_gap", "--jobs", "0", "--out",
+                                         str(_a_file(t))], ["--out", "a_file", "is a file"]),
+    ("bench --out under a file", lambda t, r: ["bench", "car_gap", "--jobs", "0", "--out",
+                                               str(_a_file(t) / "sub")],
+     ["a_file is a file, not a folder"]),
+    ("bench --out read-only", lambda t, r: ["bench", "car_gap", "--jobs", "0", "--out",
+                                            "/sys/ccdrake-bench"], ["/sys/ccdrake-bench",
+                                                                    "permission denied"]),
+    ("bench --scheduler malformed", lambda t, r: ["bench", "car_gap", "--out", str(t / "o"),
+                                                  "--scheduler", "http//x"],
+     ["--scheduler 'http//x'", "tcp://HOST:8786"]),
+    ("bench empty suite", lambda t, r: ["bench", "", "--out", str(t / "o"), "--jobs", "0"],
+     ["empty SUITE"]),
+    ("bench missing MotionBenchMaker folder",
+     lambda t, r: ["bench", str(t / "no" / "such" / "panda"), "--out", str(t / "o")],
+     ["does not exist", "no such file or folder"]),
+    ("binary scene file", lambda t, r: ["plan", str(_garbage(t / "scene.yaml")),
+                                        "--out", str(t / "o.json")],
+     ["scene.yaml", "not a YAML text file"]),
+    ("binary request file", lambda t, r: ["plan", str(DATA / "franka_slot.yaml"), "--request",
+                                          str(_garbage(t / "request.yaml")),
+                                          "--out", str(t / "o.json")], ["not a YAML text file"]),
+    ("--set waypoints=1000000", lambda t, r: ["plan", "car_gap", "--set", "waypoints=1000000",
+                                              "--set", "max_waypoints=1000000",
+                                              "--out", str(t / "o.json")],
+     ["--set", "waypoints", "1000000"]),
+    ("81,920-face mesh", lambda t, r: ["plan", str(_scene_with_mesh(t, _huge_mesh(t))), "--quiet",
+                                       "--out", str(t / "o.json")],
+     ["ico81920.obj", "81920 triangles", "max_faces"]),
+    ("--param cells=100000", lambda t, r: ["plan", "maze", "--param", "cells=100000"],
+     ["cells", "100000"]),
+    ("--param cells=2", lambda t, r: ["plan", "maze", "--param", "cells=2"], ["cells", "got 2"]),
+    ("--param safe_distance=far", lambda t, r: ["plan", "maze", "--param", "safe_distance=far"],
+     ["'safe_distance'", "'far'"]),
+    ("--param ends_along_x=sideways", lambda t, r: ["plan", "maze", "--param",
+                                                    "ends_along_x=sideways"],
+     ["'ends_along_x'", "'sideways'"]),
+    ("random-bytes .stl", lambda t, r: ["plan", str(_scene_with_mesh(t, _garbage(t / "r.stl"))),
+                                        "--quiet", "--out", str(t / "o.json")],
+     ["r.stl is not a mesh"]),
+    ("random-bytes .stl to decompose", lambda t, r: ["decompose", str(_garbage(t / "r.stl"))],
+     ["r.stl is not a mesh"]),
+    ("mesh path is a folder", lambda t, r: ["plan", str(_scene_with_mesh(t, _folder(t))),
+                                            "--quiet",
+                                            "--out", str(t / "o.json")],
+     ["is a folder, not a mesh file", "obstacles[5].shape.file"]),
+    ("decompose a folder", lambda t, r: ["decompose", str(_folder(t))],
+     ["is a folder, not a mesh file"]),
+    ("decompose --cache-dir FILE", lambda t, r: ["decompose", str(DATA / "wedge.obj"),
+                                                 "--cache-dir", str(_a_file(t))],
+     ["--cache-dir", "a_file", "is a file, not a folder"]),
+    ("view a path with a null", lambda t, r: ["view", str(_null_in_path(t, r)), "--html",
+                                              str(t / "p.html")],
+     ["null.json", "key 'path[4][2]'"]),
+    ("validate a path with a null", lambda t, r: ["validate", str(_null_in_path(t, r))],
+     ["null.json", "key 'path[4][2]'"]),
+    ("plan --out is the scene", lambda t, r: ["plan", str(DATA / "car_gap.yaml"), "--out",
+                                              str(DATA / "car_gap.yaml")],
+     ["car_gap.yaml", "destroy the input"]),
+    ("plan --out is --html", lambda t, r: ["plan", "car_gap", "--out", str(t / "x"), "--html",
+                                           str(t / "x")], ["--out and --html are the same file"]),
+]
+
+
+@pytest.mark.parametrize("name, argv, texts", PROBES, ids=[p[0] for p in PROBES])
+def test_probe_corpus_one_line_exit_2(tmp_path, result_seed, capsys, name, argv, texts):
+    from ccdrake.cli import main
+
+    result_file = tmp_path / "seed.json"
+    result_file.write_text(json.dumps(result_seed))
+    args = argv(tmp_path, result_file)
+    CORPUS["probes"] += 1
+    code = main(args)
+    err = capsys.readouterr().err.strip()
+    assert code == 2, (name, code, err)
+    lines = [ln for ln in err.splitlines() if not ln.startswith("WARNING")]
+    assert len(lines) == 1 and lines[0].startswith("ccdrake "), err
+    assert "Traceback" not in err and all(t in err for t in texts), (texts, err)
+
+
 @pytest.fixture(scope="module", autouse=True)
 def _report_corpus():
     yield

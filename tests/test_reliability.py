@@ -384,6 +384,8 @@ def test_request_stop_returns_interrupted_and_says_what_was_validated(monkeypatc
     seen = []
 
     def progress(info):
+        if info["kind"] == "setup":  # the set-up line (issue 20) is no stage
+            return
         seen.append(info["kind"])
         if len(seen) == 2:
             interrupt.request_stop()
@@ -819,3 +821,81 @@ def test_joint_goal_beyond_its_limit_is_invalid_goal_naming_joint_value_and_limi
     d["goal"]["any_of"].append({"joints": [{"index": 3, "position": -2.0}]})
     f.write_text(yaml.safe_dump(d))
     assert not scenes.state_problems(scenes.load(f), collisions=False)
+
+
+# "Raw tracebacks and hangs": the cases that are not one command line (those are the probe
+# corpus of tests/test_fuzz.py, `test_probe_corpus_one_line_exit_2`).
+def test_bench_skips_rows_it_does_not_recognise_with_file_and_line(tmp_path, caplog, capsys):
+    from ccdrake.bench.runner import ROWS, read_rows
+
+    out = tmp_path / "sweep"
+    out.mkdir()
+    good = {"problem": "car_gap", "family": "car_gap", "method": "ccdrake", "repeat": 0,
+            "status": "solved", "success": True, "time": 1.0, "machine": {}}
+    lines = [json.dumps(good), "42", json.dumps({"foreign": "row"}),
+             json.dumps({**good, "repeat": "zero"}), json.dumps({**good, "repeat": True}), "[1, 2]"]
+    rows = out / ROWS
+    rows.write_bytes(("\n".join(lines) + "\n").encode() + bytes(range(128, 256)) + b"\n"
+                     + b'{"cut": ')
+    with caplog.at_level(logging.WARNING):
+        got = read_rows(rows)
+    assert got == [good]
+    for line in range(2, 9):
+        assert f"{rows}:{line}:" in caplog.text, line
+    assert "'repeat': expected int, got 'zero'" in caplog.text
+    caplog.clear()
+    assert main(["bench", "report", str(out), "--no-plots"]) == 0  # the one good row
+    assert (out / "report.md").is_file()
+    # --resume skips the good row's task and warns about the rest; a binary rows file is no row.
+    rows.write_bytes(bytes(range(128, 256)) * 4)
+    with caplog.at_level(logging.WARNING):
+        assert read_rows(rows) == []
+    assert f"{rows}:1: row skipped: not UTF-8 text" in caplog.text
+    assert main(["bench", "report", str(out)]) == 2
+    assert "no rows to report" in capsys.readouterr().err
+
+
+def test_bench_unreachable_scheduler_is_one_clear_error_after_a_short_timeout(tmp_path):
+    pytest.importorskip("distributed")
+    from ccdrake.bench.runner import BenchSettings, run_bench
+
+    st = BenchSettings(scheduler="tcp://127.0.0.1:9", connect_timeout=1.0, progress=False)
+    t0 = time.perf_counter()
+    with pytest.raises(ProblemError, match=r"--scheduler tcp://127.0.0.1:9: cannot reach the "
+                                           r"Dask scheduler within 1 s"):
+        run_bench(["car_gap"], ["ccdrake"], tmp_path / "o", st)
+    assert time.perf_counter() - t0 < 25  # not the old 30 s wait (a loose bound: shared CPU)
+    with pytest.raises(SettingsError, match="expected a Dask scheduler address"):
+        BenchSettings(scheduler="tcp://host:99999")
+
+
+def test_relative_cache_dir_is_made_absolute(tmp_path, monkeypatch):
+    from ccdrake.cache import cache_dir, cache_root
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("CCDRAKE_CACHE_DIR", "relcache")
+    assert cache_root() == tmp_path / "relcache" and cache_root().is_absolute()
+    assert cache_dir("moveit_meshes").as_uri().startswith("file:///")
+
+
+def test_public_functions_refuse_wrong_argument_types_clearly():
+    import ccdrake
+
+    P = np.zeros((3, 3))
+    with pytest.raises(ProblemError, match="scene must be a ccdrake Scene; got NoneType"):
+        ccdrake.validate(None, P)
+    with pytest.raises(ProblemError, match=r"load it first: ccdrake.load_scene\('car_gap'\)"):
+        ccdrake.validate("car_gap", P)
+    with pytest.raises(SettingsError, match="progress must be a callable taking a dict, or None; "
+                                            "got int 5"):
+        ccdrake.plan(scenes.load("car_gap"), progress=5)
+
+
+def test_broken_stdout_pipe_is_quiet(tool_result, tmp_path):
+    _, path = tool_result
+    env = _subprocess_env(tmp_path)
+    proc = subprocess.Popen([sys.executable, "-m", "ccdrake", "validate", str(path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    proc.stdout.close()  # the reader (`| head -c 10`) is gone before the line is printed
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=300) == 141 and "Traceback" not in err and "BrokenPipe" not in err

@@ -147,6 +147,10 @@ class DecompositionSettings:
         the pieces may not match what the file's author meant.
     verbose : bool, default False
         Let CoACD print its progress log (otherwise only its errors).
+    max_faces : int, default 10000
+        Most triangles a scene's mesh obstacle may have, checked when the mesh is read for
+        planning, before CoACD and the pair tests (whose work and memory grow with faces x
+        vertices: an 81,920-face sphere needed a 25 GiB array). Simplify the mesh, or raise it.
     """
 
     threshold: float = 0.05
@@ -172,6 +176,7 @@ class DecompositionSettings:
     convex_rtol: float = 1e-6
     allow_open: bool = False
     verbose: bool = False
+    max_faces: int = 10000
 
     _LABEL = "decomposition"  # "unknown decomposition setting ..."
 
@@ -198,6 +203,7 @@ class DecompositionSettings:
                    high=MAX_SPHERE_SUBDIVISIONS)
         _check_real("piece_margin", self.piece_margin, low=0.0)
         _check_real("convex_rtol", self.convex_rtol, low=0.0, high=1.0)
+        _check_int("max_faces", self.max_faces, low=4)
         # Plain Python values (numpy scalars pass the checks): JSON-able logs and cache keys.
         for f in dataclasses.fields(self):
             kind = type(f.default)
@@ -311,7 +317,8 @@ def decompose_shape(shape: Shape, pose=None, settings: DecompositionSettings | N
         return [sphere_polytope(shape.radius, settings.sphere_subdivisions, pose, name=name)]
     if isinstance(shape, MeshShape):
         pieces = decompose_mesh(shape.path, settings, cache_dir, use_cache=use_cache,
-                                scale=shape.scale, name=name or Path(shape.path).stem)
+                                scale=shape.scale, name=name or Path(shape.path).stem,
+                                max_faces=settings.max_faces)
         return [placed(p, pose, p.name, f"mesh {shape.path}") for p in pieces]
     raise ProblemError(
         f"obstacle {name!r}: expected a Box, Cylinder, Sphere or MeshShape; got "

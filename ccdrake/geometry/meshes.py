@@ -90,6 +90,8 @@ def load_mesh(path_or_mesh, scale: float = 1.0, *, allow_open: bool = False,
     elif isinstance(path_or_mesh, (str, os.PathLike)):
         path = Path(path_or_mesh).expanduser()
         where = source or str(path)
+        if path.is_dir():
+            raise ProblemError(f"mesh file {where}: is a folder, not a mesh file")
         if not path.is_file():
             raise ProblemError(f"mesh file {where}: not found")
         check_mesh_file(path, where)
@@ -241,7 +243,8 @@ def _run_coacd(mesh: trimesh.Trimesh, settings: DecompositionSettings, where: st
 
 def decompose_mesh(path_or_mesh, settings: DecompositionSettings | None = None,
                    cache_dir: str | os.PathLike | None = None, *, use_cache: bool = True,
-                   scale: float = 1.0, name: str | None = None) -> list[ConvexObject]:
+                   scale: float = 1.0, name: str | None = None,
+                   max_faces: int | None = None) -> list[ConvexObject]:
     """Convex pieces of a mesh (in the mesh's own frame, metres after ``scale``).
 
     A convex mesh (hull volume within ``settings.convex_rtol`` of its volume) is one piece, its
@@ -263,6 +266,10 @@ def decompose_mesh(path_or_mesh, settings: DecompositionSettings | None = None,
         base = name or "mesh"
     mesh = load_mesh(path_or_mesh, scale, allow_open=settings.allow_open, source=where)
     where = where or "<trimesh.Trimesh>"
+    if max_faces is not None and len(mesh.faces) > max_faces:  # before CoACD and pair tests
+        raise ProblemError(f"mesh file {where}: {len(mesh.faces)} triangles, more than "
+                           f"decomposition.max_faces = {max_faces}; simplify the mesh (e.g. "
+                           "trimesh's simplify_quadric_decimation) or raise that setting")
     if mesh.is_watertight and _is_convex(mesh, settings.convex_rtol):
         logger.debug("mesh %s is convex: one piece, no CoACD", where)
         return [ConvexObject.from_points(mesh.vertices, base, source=where)]

@@ -150,6 +150,11 @@ def read_yaml(path: str | Path) -> Any:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from exc
+    except UnicodeDecodeError as exc:
+        raise ProblemError(f"{path}: not a YAML text file (byte {exc.start} is not UTF-8 "
+                           "text: a binary file?)") from None
+    if "\x00" in text:
+        raise ProblemError(f"{path}: not a YAML text file (it holds NUL bytes: a binary file?)")
     try:
         return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as exc:
@@ -324,6 +329,8 @@ def parse_shape(ctx: str, key: str, value: Any, base_dir: Path | None):
         raise _fail(
             ctx, f"{key}.file", f"mesh file type must be one of {list(MESH_SUFFIXES)}", file
         )
+    if path.is_dir():
+        raise _fail(ctx, f"{key}.file", f"{path} is a folder, not a mesh file", file)
     if not path.is_file():
         raise _fail(ctx, f"{key}.file", f"mesh file not found (looked for {path})", file)
     scale = _number(ctx, f"{key}.scale", d.get("scale", 1.0), positive=True)

@@ -72,13 +72,15 @@ def view_result(
     show_interpolation: bool = True,
     settings: PlaybackSettings | None = None,
     meshcat=None,
+    on_url=None,
 ):
     """Show a saved result: a `Result` or the path of its JSON (`Result.save`).
 
     Rebuilds the scene, the robot and, when the result has stages and ``show_interpolation``,
     the decomposition (with ``result.settings["decomposition"]`` if recorded). With ``html``
     writes the animation there and returns its Path; otherwise draws it in Meshcat (``meshcat``
-    or a new server), logs the URL and, with ``wait``, blocks until Ctrl-C; returns the Meshcat.
+    or a new server), logs the URL (and passes it to ``on_url``, e.g. to print it) and, with
+    ``wait``, blocks until Ctrl-C; returns the Meshcat.
     """
     from ccdrake.result import Result
 
@@ -91,8 +93,17 @@ def view_result(
             f"view_result needs a Result or the path of a result JSON; got "
             f"{type(result_or_path).__name__}"
         )
+    where = str(result_or_path) if isinstance(result_or_path, (str, Path)) else "view_result"
     if result.path is None:
-        raise ProblemError(f"the result ({result.status.value}) has no path to show")
+        raise ProblemError(f"{where}: key 'path': the result ({result.status.value}) has no "
+                           "path to show")
+    import numpy as np
+
+    bad = np.argwhere(~np.isfinite(np.asarray(result.path, dtype=float)))
+    if bad.size:
+        i, j = (int(v) for v in bad[0])
+        raise ProblemError(f"{where}: key 'path[{i}][{j}]': the path has {len(bad)} non-finite "
+                           "entry(ies) (null in the file); nothing to show")
     scene = result.scene_object()
     from ccdrake.robots import build_robot
 
@@ -119,6 +130,8 @@ def view_result(
         meshcat = StartMeshcat()
     animate(scene, result.path, meshcat=meshcat, **options)
     log.info("meshcat is showing the result at %s", meshcat.web_url())
+    if on_url is not None:
+        on_url(meshcat.web_url())
     if wait:
         log.info("press Ctrl-C to stop")
         try:
