@@ -218,6 +218,11 @@ def _progress_printer(enabled: bool):
         return None
 
     def show(info: dict) -> None:
+        if info["kind"] == "setup":  # the first line: within a second or two of the start
+            print(f"  [{info['elapsed']:6.2f} s] set-up         {info['waypoints']} waypoints, "
+                  f"{info['objects']} convex objects: {info['initial']} in V_init, "
+                  f"{info['leaf_sets']} leaf set(s) to glue", file=sys.stderr, flush=True)
+            return
         where = info["kind"] if info["leaf_set"] is None else f"leaf set {info['leaf_set'] + 1}"
         print(f"  [{info['elapsed']:6.2f} s] {where:<14} alpha {info['alpha']:.3f}  "
               f"{info['status']:<16} {info['iterations']:3d} it  violation {info['violation']:.1e}",
@@ -243,6 +248,13 @@ def _plan_scene(args: argparse.Namespace):
         return from_moveit(args.scene, args.request, **kw)
     scene_file, request_file, name = find_motionbenchmaker_problem(args.scene, args.problem)
     return from_moveit(scene_file, request_file, name=name, **kw)
+
+
+def _announce_compilation() -> None:
+    """Say once on stderr when numba compiles ccdrake's kernels (the first run on a machine)."""
+    from ccdrake._jit import on_compile
+
+    on_compile(lambda msg: print(f"ccdrake: {msg}", file=sys.stderr, flush=True))
 
 
 def _check_distinct_outputs(args: argparse.Namespace) -> None:
@@ -282,6 +294,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     check_writable(args.out, what="result file (--out)")
     if args.html:
         check_writable(args.html, what="HTML file (--html)")
+    _announce_compilation()
     with stop_on_sigint():  # Ctrl-C: stop after the current QP, save the path so far
         scene = (_plan_scene(args) if (args.request or args.problem)
                  else load(args.scene, seed=args.seed, **parse_params(args.params)))
@@ -449,6 +462,8 @@ def _run_bench(args: argparse.Namespace) -> int:
         print(f"report: {paths['report']}; table: {paths['csv']}; {len(paths['plots'])} plot(s)")
         return EXIT_OK
     from ccdrake.bench.runner import BenchSettings, run_bench
+
+    _announce_compilation()
 
     settings = BenchSettings(timeout=args.timeout, repeats=args.repeats, jobs=args.jobs,
                              scheduler=args.scheduler, seed=args.seed,

@@ -66,6 +66,12 @@ class StageRecord:
     alphas: list | None = None
     fixed: list | None = None
 
+    @property
+    def label(self) -> str:
+        """What users see: "initial", "leaf set 1" (numbered from 1, as every printed line and
+        the playback number them; ``leaf_set`` itself is 0-based), "final" or "refine"."""
+        return self.kind if self.leaf_set is None else f"leaf set {self.leaf_set + 1}"
+
 
 def _jsonable(x):
     if isinstance(x, np.ndarray):

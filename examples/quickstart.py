@@ -23,7 +23,7 @@ def main(argv=None) -> int:
     result = ccdrake.plan(scene)  # Algorithm 2, then the independent validator
     print(result.summary())
     for stage in result.stages:
-        print(f"  {stage.kind:<12} leaf set {stage.leaf_set}  alpha {stage.alpha:.3f}  "
+        print(f"  {stage.label:<12}  alpha {stage.alpha:.3f}  "
               f"{stage.status:<24} {stage.iterations:3d} it  {stage.time:.2f} s")
 
     out = Path(args.out)

@@ -5,6 +5,10 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
+# Compiled numba kernels (ccdrake._jit) are kept beside the tests, not in ~/.cache, and across
+# sessions, so a test run does not recompile them. Set here, at import: kernels are decorated
+# (and their cache located) when the test modules are collected.
+os.environ.setdefault("CCDRAKE_NUMBA_CACHE_DIR", str(Path(__file__).parent / "__pycache__" / "numba"))
 
 
 @pytest.fixture(scope="session", autouse=True)

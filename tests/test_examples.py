@@ -17,6 +17,8 @@ def test_quickstart(tmp_path, monkeypatch, capsys):
     assert run("quickstart.py", ["--seed", "1", "--out", str(tmp_path)], monkeypatch) == 0
     out = capsys.readouterr().out
     assert "solved" in out and "independent check: VALID" in out
+    # Leaf sets are numbered from 1, as everywhere else; other stages show their kind.
+    assert "leaf set 1 " in out and "leaf set 0" not in out and "leaf set None" not in out
     assert (tmp_path / "result.json").exists() and (tmp_path / "playback.html").stat().st_size > 100_000
 
 

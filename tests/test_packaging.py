@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import sysconfig
@@ -53,6 +54,8 @@ def test_plan_from_the_wheel_in_a_fresh_venv(wheel, tmp_path):
     )
     env = {"CCDRAKE_CACHE_DIR": str(tmp_path / "cache"), "PATH": "/usr/bin:/bin",
            "HOME": str(tmp_path)}
+    if os.environ.get("CCDRAKE_NUMBA_CACHE_DIR"):  # the same kernel sources: no recompilation
+        env["CCDRAKE_NUMBA_CACHE_DIR"] = os.environ["CCDRAKE_NUMBA_CACHE_DIR"]
     out = subprocess.run([str(py), "-c", code], cwd=tmp_path, env=env, capture_output=True,
                          text=True, timeout=600)
     assert out.returncode == 0, out.stderr[-2000:]

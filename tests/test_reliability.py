@@ -899,3 +899,100 @@ def test_broken_stdout_pipe_is_quiet(tool_result, tmp_path):
     proc.stdout.close()  # the reader (`| head -c 10`) is gone before the line is printed
     err = proc.stderr.read().decode()
     assert proc.wait(timeout=300) == 141 and "Traceback" not in err and "BrokenPipe" not in err
+
+
+# "Feedback and first impressions".
+def test_plan_prints_a_set_up_line_first(capsys):
+    assert main(["plan", "car_gap", "--out", os.devnull]) == 0
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("  [")]
+    assert "set-up" in err[0] and "waypoints" in err[0] and "leaf set(s) to glue" in err[0]
+    assert any("leaf set 1 " in ln for ln in err) and not any("leaf set 0" in ln for ln in err)
+
+
+def test_stage_labels_number_leaf_sets_from_one():
+    from ccdrake.result import StageRecord
+
+    rec = StageRecord("interpolate", 0, 0.5, 1, [], "converged", 1, 0.1, 0.0, 0.0)
+    assert rec.label == "leaf set 1"
+    assert dataclasses.replace(rec, kind="final", leaf_set=None).label == "final"
+
+
+def test_bench_progress_lines_with_an_eta_when_not_on_a_terminal(capsys):
+    from ccdrake.bench.runner import _progress
+
+    bar = _progress(3, None, "bench")  # pytest's stderr is no terminal
+    for i, ok in enumerate((True, False)):
+        bar.update({"method": "ccdrake", "problem": f"p/{i}", "success": ok,
+                    "status": "solved" if ok else "infeasible", "time": 1.5})
+    bar.close()
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0] == "bench: 3 task(s) to run"
+    assert lines[1].startswith("[bench 1/3] ccdrake p/0: ok (1.5 s); elapsed 0:00:0")
+    assert "[bench 2/3] ccdrake p/1: infeasible" in lines[2] and "ETA 0:00:0" in lines[2]
+    assert _progress(3, False, "bench") is None
+
+
+def test_view_says_which_url_to_open_and_how_to_stop(tool_result, monkeypatch, capsys):
+    _, path = tool_result
+
+    class FakeMeshcat:
+        def web_url(self):
+            return "http://localhost:7001"
+
+    monkeypatch.setattr("pydrake.geometry.StartMeshcat", lambda: FakeMeshcat())
+    monkeypatch.setattr("ccdrake.viz.animate", lambda *a, **k: None)
+
+    def ctrl_c(_):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("ccdrake.viz.time.sleep", ctrl_c)
+    assert main(["view", str(path)]) == 0
+    err = capsys.readouterr().err
+    assert "open http://localhost:7001 in a browser" in err and "Ctrl-C here to stop" in err
+
+
+def test_export_moveit_writes_the_usual_permissions(tool_result, tmp_path):
+    from ccdrake.scenes.moveit_export import export_moveit
+
+    result, _ = tool_result
+    umask = os.umask(0)
+    os.umask(umask)
+    for f in export_moveit(result.scene_object(), result.path[-1], tmp_path / "m"):
+        assert f.stat().st_mode & 0o777 == 0o666 & ~umask  # 0644 with the usual umask 022
+
+
+def test_numba_kernels_are_cached_per_machine_by_source_and_compiling_is_announced(
+        tmp_path, monkeypatch):
+    import hashlib
+
+    import numba
+
+    from ccdrake import _jit
+    from ccdrake.geometry import _compiled
+
+    monkeypatch.setenv(_jit.ENV_VAR, str(tmp_path / "nb"))
+    loc = _jit.CcdrakeCacheLocator.from_function(_compiled.gjk_batch.py_func, _compiled.__file__)
+    digest = hashlib.sha256(Path(_compiled.__file__).read_bytes()).hexdigest()[:24]
+    assert loc.get_cache_path() == str(tmp_path / "nb" / f"geometry._compiled-{digest}")
+    assert Path(loc.get_cache_path()).is_dir()
+    assert _jit.CcdrakeCacheLocator.from_function(np.linalg.norm, np.linalg.__file__) is None
+    # The notice: once per process, for ccdrake's kernels only, never when loaded from cache.
+    monkeypatch.setitem(_jit._STATE, "announced", False)
+    said = []
+    remove = _jit.on_compile(said.append)
+    try:
+        def not_ours(x):
+            return x + 1
+
+        numba.njit(not_ours)(1)
+        assert not said
+
+        def ours(x):
+            return x + 2
+
+        ours.__module__ = "ccdrake.geometry.fake"
+        numba.njit(ours)(1)
+        numba.njit(ours)(2.5)
+        assert len(said) == 1 and "compiling ccdrake's numba kernels" in said[0]
+    finally:
+        remove()

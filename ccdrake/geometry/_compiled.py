@@ -11,7 +11,7 @@ newest support point. Still pure numerics: no pydrake, no scene objects.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from ccdrake._jit import njit  # numba.njit with a per-machine cache (ccdrake._jit)
 
 __all__ = ["gjk_batch"]
 

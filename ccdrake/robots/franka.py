@@ -189,9 +189,14 @@ def _check_opening(finger_opening: float) -> float:
 
 
 def panda_urdf(finger_opening: float = 0.04) -> str:
-    """URDF text of the Panda with absolute mesh paths and fingers fixed at ``finger_opening``."""
+    """URDF text of the Panda with absolute mesh paths and fingers fixed at ``finger_opening``
+    (built once per opening and mesh folder: every plan and validator of a process reads it)."""
     w = _check_opening(finger_opening)
-    mesh_dir = panda_mesh_dir()
+    return _panda_urdf(w, panda_mesh_dir())
+
+
+@lru_cache(maxsize=16)
+def _panda_urdf(w: float, mesh_dir: Path) -> str:
     root = ET.fromstring(_model_text())
     for mesh in root.iter("mesh"):
         uri = mesh.get("filename", "")

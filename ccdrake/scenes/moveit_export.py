@@ -13,14 +13,13 @@ MoveIt files carry no safe distance; pass ``safe_distance=scene.safe_distance`` 
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import yaml
 
 from ccdrake.errors import ProblemError
+from ccdrake.io import atomic_write_text
 from ccdrake.scenes.model import Box, Cylinder, MeshShape, Scene, Sphere
 from ccdrake.scenes.yaml_io import matrix_to_quaternion
 
@@ -64,14 +63,9 @@ def _collision_object(scene: Scene, oid: str, shape, X: np.ndarray, frame: str) 
 
 
 def _write(path: Path, data: dict) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}-", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            yaml.safe_dump(data, fh, sort_keys=False, default_flow_style=None, width=100)
-        os.replace(tmp, path)
-    except OSError as exc:
-        Path(tmp).unlink(missing_ok=True)
-        raise ProblemError(f"cannot write {path} ({exc})") from exc
+    """Atomically (`ccdrake.io`), with the usual permissions (0666 less the umask: 0644)."""
+    text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+    atomic_write_text(path, text, what="MoveIt file", mkdir=False)
 
 
 def export_moveit(scene: Scene, goal_q, out_dir: str | Path, index: int = 1) -> tuple[Path, Path]:

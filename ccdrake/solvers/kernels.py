@@ -11,7 +11,7 @@ compiler needed; ``cache=True`` keeps the compiled code between processes.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from ccdrake._jit import njit  # numba.njit with a per-machine cache (ccdrake._jit)
 
 __all__ = ["admm_steps", "banded_cholesky_solve", "csr_matvec"]
 
