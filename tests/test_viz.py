@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import json
 import logging
 import re
 
@@ -409,3 +410,42 @@ def test_nonholonomic_car_plays_along_its_arcs_from_above(meshcat):
     x, up, minus_y = cam[-1]  # three.js is y-up: (x, z, -y) in Drake's frame
     centre = 0.5 * 3 * 0.45
     assert x == pytest.approx(centre) and abs(-minus_y - centre) < 0.05 * up and up > 1.0
+
+
+# ---------------------------------------------------------------------------- a page to show
+def test_playback_page_is_made_to_be_shown(tmp_path):
+    """Issue 20: the result's name as the title, the stage and alpha as text, no grid or axes,
+    the camera on the task, a few light ghosts and see-through growing objects."""
+    from ccdrake.viz import meshcat as vm
+
+    scene = dataclasses.replace(_scene(), name="two-boxes")
+    P = np.linspace(START, GOAL, 6)
+    res = _result(scene, P, stages=_stages(P), n_objects=2)
+    src = res.save(tmp_path / "result.json")
+    html = view_result(src, html=tmp_path / "view.html", settings=FAST).read_text()
+    assert "<title>two-boxes: solved</title>" in html and "Drake MeshCat" not in html
+    segments = json.loads(re.search(r"const segments = (\[.*?\]);", html).group(1))
+    labels = [label for _, label in segments]
+    assert labels[1] == "stage 2/4: interpolate, leaf set 1, alpha 0.50"
+    assert labels[-1].startswith("final path (6 waypoints")
+    assert [t for t, _ in segments] == sorted(t for t, _ in segments) and segments[0][0] == 0
+    assert "Open Controls &rarr; Animations" in html
+    props = {(c["path"], c["property"]): c["value"] for c in _commands(html)
+             if c.get("type") == "set_property"}
+    assert props[("/Grid", "visible")] is False and props[("/Axes", "visible")] is False
+    assert PlaybackSettings().ghosts == 3 and vm.ROBOT_GHOST_ALPHA <= 0.15
+    assert vm.LEAF_RGBA[3] <= 0.5  # the growing hull no longer hides what it grows over
+
+
+def test_camera_frames_the_task_not_the_floor():
+    from ccdrake.viz.meshcat import camera_pose, task_points
+
+    robot = np.array([[0.3, -0.1, 0.2], [0.6, 0.2, 0.6]])
+    floor = np.array([[x, y, 0.0] for x in (-5, 5) for y in (-5, 5)])  # a 10 m floor's corners
+    rack = np.array([[0.55, 0.0, 0.1], [0.7, 0.1, 0.25]])
+    pts = task_points(robot, [floor, rack])
+    assert len(pts) == 4 and not np.any(np.abs(pts) >= 5)
+    eye, target = camera_pose(pts)
+    np.testing.assert_allclose(target, 0.5 * (pts.min(axis=0) + pts.max(axis=0)))
+    assert np.linalg.norm(eye - target) < 2.0  # a 10 m floor would put it 15 m away
+    assert eye[0] > target[0] and eye[1] < target[1] and eye[2] > target[2]  # front right, above

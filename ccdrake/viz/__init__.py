@@ -64,6 +64,16 @@ def _decomposition_for(result, scene):
     return objects
 
 
+def result_title(result, scene, where: str = "") -> str:
+    """The page title of a result: its scene's name (and seed), else the file's stem, and
+    its status: "tool-extraction seed 3: solved"."""
+    name = scene.name or (Path(where).stem if where and where != "view_result" else "result")
+    seed = getattr(scene, "seed", None)
+    if seed is not None and f"seed{seed}" not in name.replace(" ", ""):
+        name = f"{name} seed {seed}"
+    return f"{name}: {result.status.value}"
+
+
 def view_result(
     result_or_path,
     *,
@@ -123,7 +133,8 @@ def view_result(
         "settings": settings,
     }
     if html is not None:
-        return export_html(scene, result.path, html, **options)
+        return export_html(scene, result.path, html, title=result_title(result, scene, where),
+                           **options)
     if meshcat is None:
         from pydrake.geometry import StartMeshcat
 

@@ -2,6 +2,11 @@
 view of each stage (fixed objects solid, pending wireframe, the leaf objects v^alpha orange),
 ghosts, goal markers, and the final path, recorded as a Meshcat animation.
 
+Made to be shown (issue 20): the camera frames the task (the robot's sweep and the obstacles
+near it, not the whole floor), Meshcat's grid and axes are hidden, a few faint ghosts, the
+growing leaf objects a light translucent orange shown only while they grow; the static page
+(`ccdrake.viz.html`) adds the result's name as its title and the stage and alpha as text.
+
 Every robot body's world pose is written into a `MeshcatAnimation` (what `MeshcatVisualizer`
 records, done directly so that the robot diagram of `RobotModel.build_diagram` is reused as it
 is). Meshcat animates transforms and properties, not geometry, so one mesh is made per (leaf,
@@ -28,11 +33,11 @@ log = logging.getLogger(__name__)
 ROOT = "/ccdrake"  # every Meshcat path this module writes lives under it
 
 # Colours (r, g, b, a).
-ROBOT_GHOST_ALPHA = 0.22
+ROBOT_GHOST_ALPHA = 0.14
 OBSTACLE_RGBA = (0.55, 0.58, 0.62, 1.0)
 FIXED_RGBA = (0.25, 0.45, 0.85, 0.55)  # objects of the current environment V_k
 PENDING_RGBA = (0.45, 0.45, 0.45, 1.0)  # objects not glued yet (wireframe)
-LEAF_RGBA = (1.0, 0.55, 0.1, 0.85)  # the growing leaf objects v^alpha_j
+LEAF_RGBA = (1.0, 0.68, 0.3, 0.4)  # the growing leaf objects v^alpha_j: light, see-through
 DEFAULT_ROBOT_RGBA = (0.9, 0.9, 0.9, 1.0)
 
 
@@ -196,14 +201,41 @@ def _draw_goal_markers(meshcat, scene, robot, pb) -> None:
                     meshcat.SetTransform(path, RigidTransform(r.pose))
 
 
-def _set_camera(meshcat, points: np.ndarray, top_down: bool = False) -> None:
-    """Frame ``points``: from above for planar scenes (a slight tilt toward -y fixes the
-    camera's up direction), else from the front right."""
+def task_points(robot_points: np.ndarray, obstacle_points: list[np.ndarray],
+                margin: float = 0.15) -> np.ndarray:
+    """What the camera should frame: every robot point of the animation, and the obstacle
+    points within ``margin`` (m) of the box the robot sweeps (the rack it reaches into, not
+    the far end of a large table or floor)."""
+    R = np.asarray(robot_points, dtype=float).reshape(-1, 3)
+    lo, hi = R.min(axis=0) - margin, R.max(axis=0) + margin
+    near = [p[np.all((p >= lo) & (p <= hi), axis=1)] for p in obstacle_points if len(p)]
+    return np.vstack([R, *near])
+
+
+def camera_pose(points: np.ndarray, top_down: bool = False, fov_deg: float = 75.0
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """(camera position, target) in the world that frame ``points``: from above for planar
+    scenes (a slight tilt toward -y fixes the camera's up direction), else from the front
+    right and a little above; the distance fits the points' bounding sphere in Meshcat's
+    default vertical field of view (75 degrees)."""
     lo, hi = points.min(axis=0), points.max(axis=0)
     target = 0.5 * (lo + hi)
-    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.3)
-    view = np.array([0.0, -0.02, 1.0]) if top_down else np.array([1.6, -1.1, 1.0])
-    meshcat.SetCameraPose(target + view / np.linalg.norm(view) * 1.7 * radius, target)
+    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 0.15)
+    view = np.array([0.0, -0.02, 1.0]) if top_down else np.array([1.3, -1.0, 0.75])
+    distance = 1.1 * radius / np.sin(np.radians(fov_deg) / 2)
+    return target + view / np.linalg.norm(view) * distance, target
+
+
+def _set_camera(meshcat, points: np.ndarray, top_down: bool = False) -> None:
+    """Point Meshcat's camera at ``points`` (`camera_pose`)."""
+    eye, target = camera_pose(points, top_down)
+    meshcat.SetCameraPose(eye, target)
+
+
+def _hide_helpers(meshcat) -> None:
+    """No grid lines or axes across the picture (Meshcat draws both by default)."""
+    for path in ("/Grid", "/Axes"):
+        meshcat.SetProperty(path, "visible", False)
 
 
 class _Visibility:
@@ -255,6 +287,18 @@ def animate(
 
     Returns the Meshcat. The laid-out `Playback` is logged at INFO level.
     """
+    return animate_playback(scene, path, meshcat=meshcat, robot=robot, stages=stages,
+                            objects=objects, loop=loop, duration=duration,
+                            show_interpolation=show_interpolation, shaping=shaping,
+                            settings=settings)[0]
+
+
+def animate_playback(scene, path, *, meshcat=None, robot=None, stages=None, objects=None,
+                     loop: bool = True, duration: float | None = None,
+                     show_interpolation: bool = True, shaping: Shaping | None = None,
+                     settings: PlaybackSettings | None = None):
+    """`animate`, returning (the Meshcat, the `Playback` it recorded): the static page needs
+    the segments' times and labels for its text."""
     from pydrake.geometry import Meshcat, MeshcatAnimation
 
     from ccdrake.robots import build_robot
@@ -282,11 +326,12 @@ def animate(
     log.info("%s", pb.summary())
     mc = meshcat if meshcat is not None else Meshcat()
     mc.Delete(ROOT)
+    _hide_helpers(mc)
 
     # Static geometry.
     geo = _robot_geometry(robot, st.role)
     body_paths = _draw_robot(mc, geo, f"{ROOT}/robot")
-    bound_pts = [_draw_obstacles(mc, scene, st.role)]
+    obstacle_pts = [_draw_obstacles(mc, scene, st.role)]
     _draw_goal_markers(mc, scene, robot, pb)  # issue 8: reference pose, region, found pose
     stage_segs = [s for s in pb.segments if s.kind == "stage"]
     n_ghosts = st.ghosts if stage_segs else 0
@@ -298,7 +343,7 @@ def animate(
     interp_paths = _draw_objects(mc, objects, stage_segs, shaping, st) if use_objects else {}
 
     anim = MeshcatAnimation(pb.fps)
-    bound_pts.append(_animate_bodies(anim, geo, pb, body_paths, ghost_paths, stage_segs))
+    robot_pts = _animate_bodies(anim, geo, pb, body_paths, ghost_paths, stage_segs)
     _animate_visibility(mc, anim, pb, objects if use_objects else None, interp_paths, trace,
                         n_ghosts, hide_obstacles=objects is not None)
     anim.set_autoplay(True)
@@ -309,9 +354,13 @@ def animate(
         anim.set_loop_mode(MeshcatAnimation.LoopMode.kLoopOnce)
         anim.set_repetitions(1)
         anim.set_clamp_when_finished(True)
-    _set_camera(mc, np.vstack(bound_pts), top_down=scene.robot == "car")
+    top_down = scene.robot == "car"
+    # A planar car: frame the whole maze; an arm: the task (its sweep and what it reaches).
+    pts = (np.vstack([robot_pts, *obstacle_pts]) if top_down
+           else task_points(robot_pts, obstacle_pts))
+    _set_camera(mc, pts, top_down=top_down)
     mc.SetAnimation(anim)
-    return mc
+    return mc, pb
 
 
 def _checked_objects(objects, stages, show_interpolation: bool):

@@ -34,7 +34,8 @@ class PlaybackSettings:
     max_continuation : the whole continuation phase is shortened to at most this, s
         (default 40.0); each stage gets at least 2 frames.
     ghosts : robot copies drawn along each stage's path, evenly spaced in joint-space arc
-        length, 0 to disable (default 5).
+        length (its start, middle and end with 3), 0 to disable (default 3: more overlap
+        into a blur).
     role : robot and obstacle geometry drawn: "illustration" (visual shapes, the robot's and the
         attached object's visual geometry) or "proximity" (the exact collision shapes the
         validator checks) (default "illustration").
@@ -48,7 +49,7 @@ class PlaybackSettings:
     hold: float = 0.5
     stage_duration: float = 1.0
     max_continuation: float = 40.0
-    ghosts: int = 5
+    ghosts: int = 3
     role: str = "illustration"
     n_rays: int = 642
     ray_tol: float = 1e-5
