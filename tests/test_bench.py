@@ -386,7 +386,7 @@ def test_paper_tables_follow_the_protocol_of_each_family():
     paper hands the found goal to the baselines), Table III on tool extraction."""
     from ccdrake.bench.paper import tables_for
 
-    assert tables_for("dish-rack") == ["I"]
+    assert tables_for("dish-rack") == ["I", "II"]  # a dish-rack sweep with baselines is Table II
     assert tables_for("dish_rack_export") == ["II"]
     assert tables_for("tool-extraction-hard") == ["III"]
     assert tables_for("box_panda") == []
@@ -440,3 +440,32 @@ def test_cli_plan_moveit_request_and_folder_problem(tmp_path, capsys):
                  "--out", str(out)]) == 2
     assert "no scene/request pair number 9" in capsys.readouterr().err
     assert main(["plan", str(s), "--request", str(tmp_path / "none.yaml"), "--quiet"]) == 2
+
+
+@needs_ompl
+def test_ompl_state_checker_is_compiled_and_sees_the_validators_geometry():
+    """Issue 20: the default checker is Drake's HasCollisions on the validator's collision
+    geometry; where it and the old numpy checker (the decomposition, primitives as containing
+    polytopes) disagree, it agrees with the validator."""
+    from ccdrake.bench.ompl import OmplSettings, _DrakeChecker, make_checker
+    from ccdrake.scenes import load
+    from ccdrake.validation import check_state
+
+    scene = load("franka_slot")
+    assert OmplSettings().checker == "drake"
+    drake = make_checker(scene, OmplSettings())
+    old = make_checker(scene, OmplSettings(checker="python"))
+    assert isinstance(drake, _DrakeChecker) and not isinstance(old, _DrakeChecker)
+    rng = np.random.default_rng(0)
+    Q = rng.uniform(drake.lo, drake.hi, size=(300, 7))
+    Q[0] = scene.start
+    a, b = drake.valid(Q), old.valid(Q)
+    assert a[0] and b[0] and 0.1 < a.mean() < 0.95
+    assert np.mean(a != b) < 0.05
+    for i in np.flatnonzero(a != b)[:10]:
+        assert a[i] == check_state(scene, Q[i]).valid
+    outside = Q[:2].copy()
+    outside[:, 3] = 0.5  # beyond joint 4's upper limit
+    assert not drake.valid(outside).any()
+    with pytest.raises(SettingsError, match="checker"):
+        OmplSettings(checker="fcl")

@@ -1,12 +1,21 @@
 """OMPL's geometric planners (the ``ompl`` pip wheel) as benchmarked methods: ``ompl:<Planner>``.
 
-State validity is our collision model at margin zero: `CollisionModel.clearance` of the scene's
-convex decomposition (primitives as containing polytopes, CoACD pieces for meshes) against the
-robot's convex pieces, self-collision included; a state is valid when no pair penetrates and it
-is inside the joint limits.
+State validity (``checker``), as a MoveIt user's OMPL has it, compiled:
 
-Edges are checked by a Python `MotionValidator` that batches every state of an edge in one
-collision query and spaces them like the validator does: no robot point moves more than
+- ``"drake"`` (default): Drake's SceneGraph ``HasCollisions`` (C++, FCL broadphase and
+  narrowphase) on the validator's own collision geometry: the robot's and the attached
+  object's collision shapes with the validator's self-collision filter
+  (`RobotModel.build_diagram`), and the obstacles as the validator registers them
+  (`ccdrake.robots.shapes.drake_shapes`: primitives exactly, convex meshes as Convex, a
+  non-convex mesh as its triangles). A state is valid when it is inside the joint limits and
+  no unfiltered pair touches or overlaps. A robot part wholly inside a non-convex obstacle
+  mesh (no triangle touched) is not seen by the state check; the judge's validator still is.
+- ``"python"``: the earlier checker, our collision model at margin zero (GJK on the scene's
+  convex decomposition against the robot's convex pieces, batched in numpy), kept to measure
+  the difference (benchmarks/README.md: about 6x slower per state).
+
+Edges are checked by a Python `MotionValidator` that spaces the states like the validator
+does: no robot point moves more than
 ``edge_step`` (m) between two checked states (chords of the pieces' vertices measured on a
 ``coarse_joint_step`` grid, so arcs are not much longer). With ``edge_step`` at the validator's
 2 mm, an edge OMPL accepts is one our validator accepts unless the decomposition and the
@@ -78,6 +87,8 @@ class OmplSettings:
         SE2), "se2", "reeds_shepp" or "dubins" [auto].
     turning_radius : for car_space reeds_shepp / dubins when the scene has none, m [None].
     output_step : max state-space distance between output states on curved (car) edges [0.02].
+    checker : state validity: "drake" (SceneGraph HasCollisions on the validator's geometry,
+        compiled) or "python" (our collision model, numpy) [drake].
     """
 
     edge_step: float = 0.002
@@ -90,6 +101,7 @@ class OmplSettings:
     car_space: str = "auto"
     turning_radius: float | None = None
     output_step: float = 0.02
+    checker: str = "drake"
 
     def __post_init__(self) -> None:
         for k in ("edge_step", "coarse_joint_step", "output_step"):
@@ -99,6 +111,9 @@ class OmplSettings:
             raise SettingsError(f"OmplSettings.chunk must be >= 1; got {self.chunk!r}")
         if self.range is not None and not self.range > 0:
             raise SettingsError(f"OmplSettings.range must be None or > 0; got {self.range!r}")
+        if self.checker not in ("drake", "python"):
+            raise SettingsError(f"OmplSettings.checker must be 'drake' or 'python'; got "
+                                f"{self.checker!r}")
         if self.car_space not in ("auto", "se2", "reeds_shepp", "dubins"):
             raise SettingsError(
                 f"OmplSettings.car_space must be auto, se2, reeds_shepp or dubins; got "
@@ -179,6 +194,49 @@ class _Checker:
             if not np.all(self.valid(Q[order[a:a + int(self.s.chunk)]])):
                 return False
         return True
+
+
+class _DrakeChecker(_Checker):
+    """States checked by Drake's SceneGraph ``HasCollisions`` on the validator's collision
+    geometry (see the module doc); edge spacing as `_Checker` (the collision model's pieces)."""
+
+    def __init__(self, scene, settings: OmplSettings) -> None:
+        super().__init__(scene, settings)
+        self._scene = scene
+        self.sd = self.robot.build_diagram(extra=self._register_obstacles)
+        self._port = self.sd.scene_graph.get_query_output_port()
+
+    def _register_obstacles(self, plant, scene_graph) -> None:
+        """The obstacles' collision pieces, as `ccdrake.validation.Validator` registers them."""
+        from pydrake.geometry import ProximityProperties
+
+        from ccdrake.robots.model import rigid
+        from ccdrake.robots.shapes import drake_shapes
+
+        world = plant.world_body()
+        for ob in self._scene.obstacles:
+            shapes = drake_shapes(ob.shape, ob.id, resolve=self._scene.resolve)
+            for piece in shapes.pieces:
+                plant.RegisterCollisionGeometry(world, rigid(ob.pose @ piece.X_OG), piece.shape,
+                                                f"obstacle:{piece.name}", ProximityProperties())
+
+    def valid(self, Q: np.ndarray) -> np.ndarray:
+        """(T,) bool: inside the limits and ``HasCollisions()`` false."""
+        Q = np.atleast_2d(np.asarray(Q, dtype=float))
+        self.n_states += Q.shape[0]
+        ok = np.all((Q >= self.lo - 1e-12) & (Q <= self.hi + 1e-12), axis=1)
+        plant, ctx = self.sd.plant, self.sd.plant_context
+        sg_ctx, port = self.sd.sg_context, self._port
+        for t in np.flatnonzero(ok):
+            plant.SetPositions(ctx, Q[t])
+            if port.Eval(sg_ctx).HasCollisions():
+                ok[t] = False
+        return ok
+
+
+def make_checker(scene, settings: OmplSettings) -> _Checker:
+    """The state and edge checker ``settings.checker`` names."""
+    return (_Checker if settings.checker == "python" else _DrakeChecker)(scene, settings)
 
 
 def _bisection_order(n: int) -> np.ndarray:
@@ -304,7 +362,7 @@ class OmplMethod:
         if not isinstance(scene.goal, np.ndarray):
             return MethodResult("error", time=time.perf_counter() - t0,
                                 message="OMPL needs a joint goal (the runner derives one)")
-        chk = _Checker(scene, st)
+        chk = make_checker(scene, st)
         sp = _Space(scene, chk.robot, st)
         ss = og.SimpleSetup(sp.space)
         ss.setStateValidityChecker(lambda s: bool(chk.valid(sp.to_q(s)[None])[0]))
@@ -341,7 +399,7 @@ class OmplMethod:
         status = ss.solve(ptc)
         t_plan = time.perf_counter() - t1
         status_text = str(status.asString() if hasattr(status, "asString") else status)
-        info = {"planner_status": status_text, "edge_step": st.edge_step,
+        info = {"planner_status": status_text, "edge_step": st.edge_step, "checker": st.checker,
                 "space": sp.kind, "states_checked": chk.n_states, "edges_checked": chk.n_edges}
         timings = {"setup": t_setup, "plan": t_plan}
         if sp.kind in ("reeds_shepp", "dubins"):

@@ -38,9 +38,12 @@ TABLES = {
     },
     "II": {
         "title": "Table II: dish placing against the baselines (goal from ccdrake)",
-        # The found goals exported as joint-goal MoveIt problems (`ccdrake export-moveit`, or
-        # `benchmarks/bench_dish_rack.py`, which writes the folder dish_rack_export/).
-        "families": ("dish_rack_export",),
+        # Either the dish-rack generator itself (`ccdrake bench dish-rack:0-19 --methods
+        # ccdrake,ompl:...`: the runner gives each baseline ccdrake's validated final
+        # configuration as its goal, goals.jsonl) or the found goals exported as joint-goal
+        # MoveIt problems (`ccdrake export-moveit`, or `benchmarks/bench_dish_rack.py`, which
+        # writes the folder dish_rack_export/).
+        "families": ("dish-rack", "dish_rack_export"),
         "timeout": 30.0,
         "rows": (
             _r("Proposed", "ccdrake", 20, 20, 3.28, 0.61, 3.28, 0.61),
