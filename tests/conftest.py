@@ -21,3 +21,16 @@ def _session_cache_dir(tmp_path_factory):
     yield
     if old is None:
         os.environ.pop("CCDRAKE_CACHE_DIR", None)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _compiled_kernels(_session_cache_dir):
+    """On a cold kernel cache (a fresh clone's first test run), compile the numba kernels once
+    before any test runs (one tool-extraction plan uses them all, about 16 s of CPU), so that no
+    test with a time budget pays for the compilation. A no-op once they are cached."""
+    folder = Path(os.environ["CCDRAKE_NUMBA_CACHE_DIR"])
+    if any(folder.glob("*/*.nbi")):
+        return
+    import ccdrake
+
+    ccdrake.plan(ccdrake.load_scene("tool-extraction", seed=0))
