@@ -348,7 +348,7 @@ class _Planner:
         model and the program; a Result when the start or goal is invalid, else None."""
         from ccdrake.robots import build_robot
         from ccdrake.validation import check_state
-        from ccdrake.scenes.checks import goal_region_limit_problem
+        from ccdrake.scenes.checks import goal_region_limit_problem, joint_limit_problems
 
         s, scene = self.s, self.scene
         t = time.perf_counter()
@@ -356,12 +356,15 @@ class _Planner:
         self.clock.add("robot", time.perf_counter() - t)
         t = time.perf_counter()
         st = check_state(scene, scene.start, robot=robot)
+        lim = (robot.lower, robot.upper, robot.joint_names)  # name the joint, value and limits
         if not st.valid:
-            return self._result(PlanStatus.INVALID_START, message=st.summary())
+            return self._result(PlanStatus.INVALID_START, message="; ".join(
+                joint_limit_problems(scene.start, *lim) + [st.summary()]))
         if not scene.free_goal:
             sg = check_state(scene, scene.goal, robot=robot)
             if not sg.valid:
-                return self._result(PlanStatus.INVALID_GOAL, message=sg.summary())
+                return self._result(PlanStatus.INVALID_GOAL, message="; ".join(
+                    joint_limit_problems(scene.goal, *lim) + [sg.summary()]))
         else:  # a region every alternative of which needs a joint beyond its limits
             why = goal_region_limit_problem(scene.goal, robot.lower, robot.upper,
                                             robot.joint_names)

@@ -821,6 +821,12 @@ def test_joint_goal_beyond_its_limit_is_invalid_goal_naming_joint_value_and_limi
     d["goal"]["any_of"].append({"joints": [{"index": 3, "position": -2.0}]})
     f.write_text(yaml.safe_dump(d))
     assert not scenes.state_problems(scenes.load(f), collisions=False)
+    # A fixed joint goal beyond its limit: the same naming.
+    d["goal"] = [0.9, 0.2, 0.0, 0.2, 0.0, 2.2, 0.785]
+    f.write_text(yaml.safe_dump(d))
+    r = plan(scenes.load(f))
+    assert r.status == PlanStatus.INVALID_GOAL
+    assert "joint 4 (panda_joint4) = 0.2 is outside its limits [-3.0718, -0.0698]" in r.message
 
 
 # "Raw tracebacks and hangs": the cases that are not one command line (those are the probe

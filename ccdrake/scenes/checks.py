@@ -16,7 +16,8 @@ from ccdrake.errors import ProblemError
 from ccdrake.scenes.fields import show as _show
 from ccdrake.scenes.model import Scene
 
-__all__ = ["check_scene_states", "goal_region_limit_problem", "state_problems"]
+__all__ = ["check_scene_states", "goal_region_limit_problem", "joint_limit_problems",
+           "state_problems"]
 
 
 def _describe(report: Any) -> tuple[bool, str]:
@@ -47,6 +48,21 @@ def _describe(report: Any) -> tuple[bool, str]:
         summary = getattr(report, "summary", None)
         parts.append(str(summary() if callable(summary) else report))
     return False, "; ".join(parts)
+
+
+def joint_limit_problems(q, lower, upper, names=None) -> list[str]:
+    """One message per joint of configuration ``q`` outside ``[lower, upper]``, naming the
+    joint, its value and its limits: "joint 4 (panda_joint4) = 0.2 is outside its limits
+    [-3.0718, -0.0698]"."""
+    q = np.asarray(q, dtype=float).reshape(-1)
+    lower = np.asarray(lower, dtype=float).reshape(-1)
+    upper = np.asarray(upper, dtype=float).reshape(-1)
+    out = []
+    for j in np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9)):
+        label = f"joint {j + 1}" + (f" ({names[j]})" if names is not None else "")
+        out.append(f"{label} = {q[j]:.6g} is outside its limits [{lower[j]:.6g}, "
+                   f"{upper[j]:.6g}]")
+    return out
 
 
 def goal_region_limit_problem(goal: Any, lower, upper, names=None) -> str | None:
@@ -105,11 +121,7 @@ def state_problems(scene: Scene, *, collisions: bool = True) -> list[str]:
         if why:
             problems.append(f"key 'goal': {why}")
     for label, q in states:
-        for j in np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9)):
-            problems.append(
-                f"key '{label}': joint {j + 1} = {q[j]:.6g} is outside its limits "
-                f"[{lower[j]:.6g}, {upper[j]:.6g}]"
-            )
+        problems += [f"key '{label}': {why}" for why in joint_limit_problems(q, lower, upper)]
     if collisions:
         for label, q in states:
             ok, text = _describe(check_state(scene, q))
