@@ -26,6 +26,7 @@ EXIT_OK = 0
 EXIT_INPUT = 2
 EXIT_WRITE = 3
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report a Ctrl-C
+EXIT_PIPE = 141  # 128 + SIGPIPE: the reader of stdout closed it (``| head``)
 
 
 @dataclass(frozen=True)
@@ -85,6 +86,8 @@ def _run_decompose(args: argparse.Namespace) -> int:
     settings = DecompositionSettings(threshold=args.threshold,
                                      max_convex_hull=args.max_convex_hull, seed=args.seed,
                                      piece_margin=args.margin, verbose=args.verbose)
+    if args.cache_dir is not None:  # asked for by name: refuse it rather than ignore it
+        _check_cache_dir(args.cache_dir)
     t0 = time.perf_counter()
     objects = decompose_mesh(args.mesh, settings, args.cache_dir, use_cache=not args.no_cache,
                              scale=args.scale)
@@ -95,6 +98,22 @@ def _run_decompose(args: argparse.Namespace) -> int:
         paths = write_obj(objects, args.out)
         print(f"wrote {len(paths)} OBJ file(s) to {args.out}")
     return EXIT_OK
+
+
+def _check_cache_dir(folder: str) -> None:
+    """``--cache-dir`` must be a folder that exists or can be created."""
+    from pathlib import Path
+
+    from ccdrake.errors import ProblemError
+    from ccdrake.io import check_writable
+
+    p = Path(folder).expanduser()
+    if p.exists() and not p.is_dir():
+        raise ProblemError(f"--cache-dir {folder}: is a file, not a folder")
+    try:
+        check_writable(p / "probe", what="decomposition cache (--cache-dir)")
+    except ProblemError as exc:
+        raise ProblemError(f"--cache-dir {folder}: {exc}") from exc
 
 
 def format_decomposition(mesh: str, objects, seq, seconds: float) -> str:
@@ -156,6 +175,7 @@ def parse_overrides(items: list[str]) -> dict:
     import yaml
 
     from ccdrake.errors import SettingsError
+    from ccdrake.scenes.yaml_io import parse_yaml_text
 
     out: dict = {}
     for item in items:
@@ -163,7 +183,7 @@ def parse_overrides(items: list[str]) -> dict:
         if not sep or not key.strip():
             raise SettingsError(f"--set expects KEY=VALUE; got {item!r}")
         try:
-            value = yaml.safe_load(text)
+            value = parse_yaml_text(text)
         except yaml.YAMLError as exc:
             raise SettingsError(f"--set {key}: value {text!r} is not valid YAML ({exc})") from exc
         node = out
@@ -181,6 +201,7 @@ def parse_params(items: list[str]) -> dict:
     import yaml
 
     from ccdrake.errors import ProblemError
+    from ccdrake.scenes.yaml_io import parse_yaml_text
 
     out: dict = {}
     for item in items:
@@ -189,7 +210,7 @@ def parse_params(items: list[str]) -> dict:
         if not sep or not key.isidentifier():
             raise ProblemError(f"--param expects KEY=VALUE with KEY a parameter name; got {item!r}")
         try:
-            out[key] = yaml.safe_load(text)
+            out[key] = parse_yaml_text(text)
         except yaml.YAMLError as exc:
             raise ProblemError(f"--param {key}: value {text!r} is not valid YAML ({exc})") from exc
     return out
@@ -200,6 +221,11 @@ def _progress_printer(enabled: bool):
         return None
 
     def show(info: dict) -> None:
+        if info["kind"] == "setup":  # the first line: within a second or two of the start
+            print(f"  [{info['elapsed']:6.2f} s] set-up         {info['waypoints']} waypoints, "
+                  f"{info['objects']} convex objects: {info['initial']} in V_init, "
+                  f"{info['leaf_sets']} leaf set(s) to glue", file=sys.stderr, flush=True)
+            return
         where = info["kind"] if info["leaf_set"] is None else f"leaf set {info['leaf_set'] + 1}"
         print(f"  [{info['elapsed']:6.2f} s] {where:<14} alpha {info['alpha']:.3f}  "
               f"{info['status']:<16} {info['iterations']:3d} it  violation {info['violation']:.1e}",
@@ -227,6 +253,37 @@ def _plan_scene(args: argparse.Namespace):
     return from_moveit(scene_file, request_file, name=name, **kw)
 
 
+def _announce_compilation() -> None:
+    """Say once on stderr when numba compiles ccdrake's kernels (the first run on a machine)."""
+    from ccdrake._jit import on_compile
+
+    on_compile(lambda msg: print(f"ccdrake: {msg}", file=sys.stderr, flush=True))
+
+
+def _check_distinct_outputs(args: argparse.Namespace) -> None:
+    """``--out`` and ``--html`` must not be an input file (the scene, the request) nor each
+    other: writing one would destroy the other. Compared as resolved paths (links followed)."""
+    import os
+
+    from ccdrake.errors import ProblemError
+
+    def real(p: str) -> str:
+        return os.path.realpath(os.path.expanduser(p))
+
+    inputs = {"SCENE": args.scene, "--request": args.request}
+    outputs = {"--out": args.out, "--html": args.html}
+    for oname, out in outputs.items():
+        if not out:
+            continue
+        for iname, inp in inputs.items():
+            if inp and os.path.isfile(inp) and real(inp) == real(out):
+                raise ProblemError(f"{oname} {out}: is the input {iname} file; writing it would "
+                                   f"destroy the input; choose another {oname}")
+    if args.html and real(args.html) == real(args.out):
+        raise ProblemError(f"--out and --html are the same file ({args.out}): the page would "
+                           "replace the result; give them different names")
+
+
 @_register("plan", "plan a path (Algorithm 2) and validate it; exit 0 only when valid", _add_plan)
 def _run_plan(args: argparse.Namespace) -> int:
     from ccdrake.interrupt import stop_on_sigint
@@ -236,9 +293,11 @@ def _run_plan(args: argparse.Namespace) -> int:
     from ccdrake.scenes import load
 
     # Refuse unusable outputs now, not after minutes of planning.
+    _check_distinct_outputs(args)
     check_writable(args.out, what="result file (--out)")
     if args.html:
         check_writable(args.html, what="HTML file (--html)")
+    _announce_compilation()
     with stop_on_sigint():  # Ctrl-C: stop after the current QP, save the path so far
         scene = (_plan_scene(args) if (args.request or args.problem)
                  else load(args.scene, seed=args.seed, **parse_params(args.params)))
@@ -353,8 +412,13 @@ def _add_view(p: argparse.ArgumentParser) -> None:
 def _run_view(args: argparse.Namespace) -> int:
     from ccdrake.viz import view_result
 
+    def announce(url: str) -> None:
+        print(f"playback of {args.result}: open {url} in a browser (Open Controls -> "
+              "Animations: play, pause, speed); press Ctrl-C here to stop", file=sys.stderr,
+              flush=True)
+
     view_result(args.result, html=args.html, wait=args.html is None,
-                show_interpolation=not args.no_interpolation)
+                show_interpolation=not args.no_interpolation, on_url=announce)
     if args.html:
         print(f"playback: {args.html}")
     return EXIT_OK
@@ -401,6 +465,8 @@ def _run_bench(args: argparse.Namespace) -> int:
         print(f"report: {paths['report']}; table: {paths['csv']}; {len(paths['plots'])} plot(s)")
         return EXIT_OK
     from ccdrake.bench.runner import BenchSettings, run_bench
+
+    _announce_compilation()
 
     settings = BenchSettings(timeout=args.timeout, repeats=args.repeats, jobs=args.jobs,
                              scheduler=args.scheduler, seed=args.seed,
@@ -479,8 +545,22 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:  # a second Ctrl-C during a plan, or one elsewhere
         print(f"ccdrake {args.command}: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenPipeError:  # `ccdrake validate R | head -c 10`: the reader left; stop quietly
+        _silence_stdout()
+        return EXIT_PIPE
     finally:
         undo_logging()
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush does not raise again."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # no real stdout (pytest's capture)
+        pass
 
 
 def _one_line(exc: BaseException) -> str:

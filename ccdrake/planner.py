@@ -39,7 +39,7 @@ from ccdrake.program import PathTemplate
 from ccdrake.result import PlanStatus, Result, StageRecord
 from ccdrake.scenes.model import GoalRegion, Scene
 from ccdrake.sequence import LEAF_CONDITIONS, leaf_sequence
-from ccdrake.settings import check_fields, settings_from_dict
+from ccdrake.settings import MAX_WAYPOINTS, check_fields, check_problem_size, settings_from_dict
 from ccdrake.solvers.admm import ADMMSettings
 from ccdrake.solvers.drake import SqpSolver
 from ccdrake.solvers.sqp import SQPSettings, SqpStatus
@@ -164,7 +164,10 @@ class PlanSettings:
             if not cond:
                 raise SettingsError(f"PlanSettings.{key} must be {what}; got {value!r}")
 
-        need(self.waypoints >= 3, "waypoints", self.waypoints, ">= 3")
+        need(3 <= self.waypoints <= MAX_WAYPOINTS, "waypoints", self.waypoints,
+             f"in [3, {MAX_WAYPOINTS}] (ccdrake.settings.MAX_WAYPOINTS)")
+        need(self.max_waypoints <= MAX_WAYPOINTS, "max_waypoints", self.max_waypoints,
+             f"<= {MAX_WAYPOINTS}")
         need(self.max_step is None or self.max_step > 0, "max_step", self.max_step, "None or > 0 m")
         need(0 < self.step_fill <= 1, "step_fill", self.step_fill, "in (0, 1]")
         need(self.max_waypoints >= self.waypoints, "max_waypoints", self.max_waypoints,
@@ -275,6 +278,9 @@ def plan(scene: Scene | str | os.PathLike, settings: PlanSettings | Mapping | No
             f"plan: settings must be a PlanSettings, a dict of settings or None; got "
             f"{type(settings).__name__} {settings!r:.80}"
         )
+    if progress is not None and not callable(progress):
+        raise SettingsError(f"plan: progress must be a callable taking a dict, or None; got "
+                            f"{type(progress).__name__} {progress!r:.80}")
     if scene.planner:
         settings = PlanSettings.from_dict(scene.planner, base=settings,
                                           source=scene.source or scene.name or "scene",
@@ -341,6 +347,14 @@ class _Planner:
         early = self._setup()
         if early is not None:
             return early
+        if self.progress is not None:  # the first line a user sees: set-up is done (issue 20)
+            seq = self.seq
+            self.progress({"kind": "setup", "leaf_set": None, "alpha": 0.0, "status": "ready",
+                           "time": self.elapsed(), "iterations": 0, "violation": 0.0,
+                           "elapsed": self.elapsed(), "skipped": False,
+                           "waypoints": self.template.T, "objects": len(self.objects),
+                           "initial": len(self.objects) if seq is None else len(seq.initial),
+                           "leaf_sets": 0 if seq is None else len(seq.leaf_sets)})
         template, seq, robot = self.template, self.seq, self.robot
         X = self._initial_path(template)
         n_all = len(self.objects)
@@ -370,6 +384,7 @@ class _Planner:
         model and the program; a Result when the start or goal is invalid, else None."""
         from ccdrake.robots import build_robot
         from ccdrake.validation import check_state
+        from ccdrake.scenes.checks import goal_region_limit_problem, joint_limit_problems
 
         s, scene = self.s, self.scene
         t = time.perf_counter()
@@ -377,12 +392,20 @@ class _Planner:
         self.clock.add("robot", time.perf_counter() - t)
         t = time.perf_counter()
         st = check_state(scene, scene.start, robot=robot)
+        lim = (robot.lower, robot.upper, robot.joint_names)  # name the joint, value and limits
         if not st.valid:
-            return self._result(PlanStatus.INVALID_START, message=st.summary())
+            return self._result(PlanStatus.INVALID_START, message="; ".join(
+                joint_limit_problems(scene.start, *lim) + [st.summary()]))
         if not scene.free_goal:
             sg = check_state(scene, scene.goal, robot=robot)
             if not sg.valid:
-                return self._result(PlanStatus.INVALID_GOAL, message=sg.summary())
+                return self._result(PlanStatus.INVALID_GOAL, message="; ".join(
+                    joint_limit_problems(scene.goal, *lim) + [sg.summary()]))
+        else:  # a region every alternative of which needs a joint beyond its limits
+            why = goal_region_limit_problem(scene.goal, robot.lower, robot.upper,
+                                            robot.joint_names)
+            if why:
+                return self._result(PlanStatus.INVALID_GOAL, message=why)
         self.clock.add("state_checks", time.perf_counter() - t)
         t = time.perf_counter()
         objects = decompose_scene(scene, s.decomposition)
@@ -439,7 +462,7 @@ class _Planner:
             interp = [(seq.parent[j], j) for j in leaf_set]
             X, ok = self._leaf_set(template, X, k, env, interp)
             if not ok:
-                failed.append(f"leaf set {k}")
+                failed.append(f"leaf set {k + 1}")
             env = env + list(leaf_set)
         return X, failed, False
 
@@ -520,6 +543,7 @@ class _Planner:
         """The program of T waypoints on the scene's robot and collision model, without the
         stages' collision constraints."""
         s = self.s
+        check_problem_size(T, self.robot.n_dof, source="PlanSettings")  # before allocating
         return PathTemplate(
             self.scene, self.robot, self.col, T, self.d_hat, midpoints=s.midpoints, end_ramp=s.end_ramp,
             path_length_weight=s.path_length_weight, path_length_frame=s.path_length_frame,

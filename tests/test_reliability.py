@@ -384,6 +384,8 @@ def test_request_stop_returns_interrupted_and_says_what_was_validated(monkeypatc
     seen = []
 
     def progress(info):
+        if info["kind"] == "setup":  # the set-up line (issue 20) is no stage
+            return
         seen.append(info["kind"])
         if len(seen) == 2:
             interrupt.request_stop()
@@ -659,3 +661,344 @@ def test_start_in_collision_is_a_status_with_a_result_file(tmp_path, capsys):
     assert plan(scene).status == PlanStatus.INVALID_START
     assert "invalid_start" in capsys.readouterr().out
 
+
+
+# ---------------------------------------------------------------------------- issue 20
+# "Inputs that silently do the wrong thing": each must be an error (or a status) that says so.
+def _moveit_files(tmp_path, scene_msg=None, request_msg=None):
+    import copy
+
+    from test_fuzz import MOVEIT_SEEDS
+
+    s0, r0 = copy.deepcopy(MOVEIT_SEEDS[0])
+    s, r = tmp_path / "scene0001.yaml", tmp_path / "request0001.yaml"
+    s.write_text(yaml.safe_dump(scene_msg if scene_msg is not None else s0))
+    r.write_text(yaml.safe_dump(request_msg if request_msg is not None else r0))
+    return s, r, s0, r0
+
+
+@pytest.mark.parametrize("which, path, bad", [
+    ("scene", (), "wrold"),                                  # the issue's misspelt world
+    ("scene", ("world",), "collision_object"),               # ... and collision_objects
+    ("scene", ("world", "collision_objects", 0), "primitve_poses"),
+    ("scene", ("robot_state",), "attached_collision_object"),
+    ("request", (), "goal_constraint"),
+    ("request", ("goal_constraints", 0, "joint_constraints", 0), "postion"),
+    ("request", ("start_state", "joint_state"), "positions"),
+])
+def test_moveit_unknown_key_is_an_error_naming_file_and_key(tmp_path, which, path, bad):
+    s, r, s0, r0 = _moveit_files(tmp_path)
+    node = s0 if which == "scene" else r0
+    for p in path:
+        node = node[p]
+    node[bad] = 1
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    with pytest.raises(ProblemError) as exc:
+        scenes.from_moveit(s, r, mesh_cache=tmp_path / "m")
+    msg = str(exc.value)
+    f = s if which == "scene" else r
+    assert str(f) in msg and "unknown key" in msg and bad in msg
+
+
+def test_moveit_misspelt_world_no_longer_plans_with_no_obstacles(tmp_path, capsys):
+    s, r, s0, r0 = _moveit_files(tmp_path)
+    s0["wrold"] = s0.pop("world")
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    assert main(["plan", str(s), "--request", str(r), "--out", str(tmp_path / "o.json")]) == 2
+    err = capsys.readouterr().err
+    assert "key 'wrold': unknown key (did you mean 'world'?)" in err and str(s) in err
+    assert not (tmp_path / "o.json").exists()
+    # The real MotionBenchMaker field names (and MoveIt 2's) load.
+    s0["world"] = s0.pop("wrold")
+    s0["is_diff"] = False
+    s0["robot_state"]["is_diff"] = False
+    r0.update({"pipeline_id": "ompl", "planner_id": "RRTConnect", "num_planning_attempts": 1,
+               "allowed_planning_time": 5.0, "max_velocity_scaling_factor": 0.0,
+               "workspace_parameters": {"header": {"frame_id": ""}, "min_corner": [-1, -1, -1],
+                                        "max_corner": [1, 1, 1]},
+               "path_constraints": {"name": "", "joint_constraints": []}})
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    assert len(scenes.from_moveit(s, r, mesh_cache=tmp_path / "m").obstacles) == 3
+
+
+def test_moveit_path_constraints_are_refused_not_ignored(tmp_path):
+    s, r, s0, r0 = _moveit_files(tmp_path)
+    r0["path_constraints"] = {"joint_constraints": [{"joint_name": "panda_joint1",
+                                                     "position": 0.0}]}
+    s, r, _, _ = _moveit_files(tmp_path, s0, r0)
+    with pytest.raises(ProblemError, match=r"request0001.yaml: key 'path_constraints': path "
+                                           r"and trajectory constraints are not supported"):
+        scenes.from_moveit(s, r, mesh_cache=tmp_path / "m")
+
+
+def test_ccdrake_scene_yaml_with_request_is_refused_clearly(tmp_path, capsys):
+    s, r, _, _ = _moveit_files(tmp_path)
+    scene_yaml = DATA / "franka_slot.yaml"
+    assert main(["plan", str(scene_yaml), "--request", str(r), "--quiet",
+                 "--out", str(tmp_path / "o.json")]) == 2
+    err = capsys.readouterr().err
+    assert f"{scene_yaml}: a ccdrake scene YAML" in err and "without --request" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("case", ["out=scene", "out=request", "html=scene", "html=out"])
+def test_plan_refuses_to_overwrite_its_input_or_its_result(tmp_path, capsys, monkeypatch, case):
+    s, r, _, _ = _moveit_files(tmp_path)
+    y = tmp_path / "s.yaml"
+    y.write_text((DATA / "car_gap.yaml").read_text())
+    called = []
+    monkeypatch.setattr("ccdrake.planner.plan", lambda *a, **k: called.append(1))
+    out, html = str(tmp_path / "r.json"), None
+    argv = ["plan", str(y)]
+    if case == "out=scene":
+        out = str(y)
+    elif case == "out=request":
+        argv = ["plan", str(s), "--request", str(r)]
+        out = str(tmp_path / "." / "request0001.yaml")  # another spelling of the same file
+    elif case == "html=scene":
+        html = str(y)
+    else:
+        html = out
+    before = {p: p.read_bytes() for p in (y, s, r)}
+    assert main(argv + ["--out", out, "--quiet"] + (["--html", html] if html else [])) == 2
+    err = capsys.readouterr().err
+    assert ("destroy the input" in err or "the page would replace the result" in err), err
+    assert not called and all(p.read_bytes() == b for p, b in before.items())
+
+
+def test_two_bench_runs_on_one_out_folder_do_not_both_run(tmp_path, capsys):
+    from ccdrake.bench.runner import LOCK, sweep_lock
+
+    out = tmp_path / "sweep"
+    out.mkdir()
+    with sweep_lock(out):  # another sweep holds the folder (flock: per open file)
+        assert main(["bench", "car_gap", "--out", str(out), "--jobs", "0"]) == 2
+        err = capsys.readouterr().err
+        assert f"--out {out}: another `ccdrake bench` (pid {os.getpid()}" in err
+    assert not (out / "rows.jsonl").exists()
+    # A lock file left by a dead process is taken over.
+    (out / LOCK).write_text("pid 999999 on elsewhere\n")
+    with sweep_lock(out):
+        assert (out / LOCK).read_text().startswith(f"pid {os.getpid()} ")
+
+
+def test_bench_empty_suite_is_refused(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["bench", "", "--out", str(tmp_path / "o"), "--jobs", "0"]) == 2
+    assert "empty SUITE" in capsys.readouterr().err
+
+
+def test_generator_parameters_have_the_type_of_their_default(capsys):
+    with pytest.raises(ProblemError, match=r"parameter 'ends_along_x' must be true or false "
+                                           r"\(default True\); got 'sideways'"):
+        scenes.load("maze", seed=0, ends_along_x="sideways")
+    assert main(["plan", "maze", "--param", "ends_along_x=sideways", "--quiet"]) == 2
+    assert "'ends_along_x' must be true or false" in capsys.readouterr().err
+
+
+def test_scientific_numbers_without_a_dot_are_numbers_on_the_command_line():
+    from ccdrake.cli import parse_overrides, parse_params
+
+    assert parse_params(["cell=45e-2", "wall=5E-2"]) == {"cell": 0.45, "wall": 0.05}
+    assert parse_overrides(["safe_distance=1e-5"]) == {"safe_distance": 1e-5}
+    assert PlanSettings.from_dict(parse_overrides(["feasibility_tol=1e-5"]),
+                                  source="--set").feasibility_tol == 1e-5
+    assert scenes.load("maze", seed=0, **parse_params(["cell=45e-2"])).name.startswith("maze")
+
+
+def test_joint_goal_beyond_its_limit_is_invalid_goal_naming_joint_value_and_limit(tmp_path):
+    d = yaml.safe_load((DATA / "franka_slot.yaml").read_text())
+    d["goal"] = {"any_of": [{"joints": [{"index": 3, "position": 0.2, "below": 0.01,
+                                         "above": 0.01}]}]}
+    f = tmp_path / "beyond.yaml"
+    f.write_text(yaml.safe_dump(d))
+    r = plan(scenes.load(f))
+    assert r.status == PlanStatus.INVALID_GOAL and not r.stages
+    assert "joint 4" in r.message and "0.2" in r.message and "-0.0698" in r.message
+    problems = scenes.state_problems(scenes.load(f), collisions=False)
+    assert any("joint 4" in p and "outside its limits" in p for p in problems)
+    # One reachable alternative is enough: then the region is a goal like any other.
+    d["goal"]["any_of"].append({"joints": [{"index": 3, "position": -2.0}]})
+    f.write_text(yaml.safe_dump(d))
+    assert not scenes.state_problems(scenes.load(f), collisions=False)
+    # A fixed joint goal beyond its limit: the same naming.
+    d["goal"] = [0.9, 0.2, 0.0, 0.2, 0.0, 2.2, 0.785]
+    f.write_text(yaml.safe_dump(d))
+    r = plan(scenes.load(f))
+    assert r.status == PlanStatus.INVALID_GOAL
+    assert "joint 4 (panda_joint4) = 0.2 is outside its limits [-3.0718, -0.0698]" in r.message
+
+
+# "Raw tracebacks and hangs": the cases that are not one command line (those are the probe
+# corpus of tests/test_fuzz.py, `test_probe_corpus_one_line_exit_2`).
+def test_bench_skips_rows_it_does_not_recognise_with_file_and_line(tmp_path, caplog, capsys):
+    from ccdrake.bench.runner import ROWS, read_rows
+
+    out = tmp_path / "sweep"
+    out.mkdir()
+    good = {"problem": "car_gap", "family": "car_gap", "method": "ccdrake", "repeat": 0,
+            "status": "solved", "success": True, "time": 1.0, "machine": {}}
+    lines = [json.dumps(good), "42", json.dumps({"foreign": "row"}),
+             json.dumps({**good, "repeat": "zero"}), json.dumps({**good, "repeat": True}), "[1, 2]"]
+    rows = out / ROWS
+    rows.write_bytes(("\n".join(lines) + "\n").encode() + bytes(range(128, 256)) + b"\n"
+                     + b'{"cut": ')
+    with caplog.at_level(logging.WARNING):
+        got = read_rows(rows)
+    assert got == [good]
+    for line in range(2, 9):
+        assert f"{rows}:{line}:" in caplog.text, line
+    assert "'repeat': expected int, got 'zero'" in caplog.text
+    caplog.clear()
+    assert main(["bench", "report", str(out), "--no-plots"]) == 0  # the one good row
+    assert (out / "report.md").is_file()
+    # --resume skips the good row's task and warns about the rest; a binary rows file is no row.
+    rows.write_bytes(bytes(range(128, 256)) * 4)
+    with caplog.at_level(logging.WARNING):
+        assert read_rows(rows) == []
+    assert f"{rows}:1: row skipped: not UTF-8 text" in caplog.text
+    assert main(["bench", "report", str(out)]) == 2
+    assert "no rows to report" in capsys.readouterr().err
+
+
+def test_bench_unreachable_scheduler_is_one_clear_error_after_a_short_timeout(tmp_path):
+    pytest.importorskip("distributed")
+    from ccdrake.bench.runner import BenchSettings, run_bench
+
+    st = BenchSettings(scheduler="tcp://127.0.0.1:9", connect_timeout=1.0, progress=False)
+    t0 = time.perf_counter()
+    with pytest.raises(ProblemError, match=r"--scheduler tcp://127.0.0.1:9: cannot reach the "
+                                           r"Dask scheduler within 1 s"):
+        run_bench(["car_gap"], ["ccdrake"], tmp_path / "o", st)
+    assert time.perf_counter() - t0 < 25  # not the old 30 s wait (a loose bound: shared CPU)
+    with pytest.raises(SettingsError, match="expected a Dask scheduler address"):
+        BenchSettings(scheduler="tcp://host:99999")
+
+
+def test_relative_cache_dir_is_made_absolute(tmp_path, monkeypatch):
+    from ccdrake.cache import cache_dir, cache_root
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("CCDRAKE_CACHE_DIR", "relcache")
+    assert cache_root() == tmp_path / "relcache" and cache_root().is_absolute()
+    assert cache_dir("moveit_meshes").as_uri().startswith("file:///")
+
+
+def test_public_functions_refuse_wrong_argument_types_clearly():
+    import ccdrake
+
+    P = np.zeros((3, 3))
+    with pytest.raises(ProblemError, match="scene must be a ccdrake Scene; got NoneType"):
+        ccdrake.validate(None, P)
+    with pytest.raises(ProblemError, match=r"load it first: ccdrake.load_scene\('car_gap'\)"):
+        ccdrake.validate("car_gap", P)
+    with pytest.raises(SettingsError, match="progress must be a callable taking a dict, or None; "
+                                            "got int 5"):
+        ccdrake.plan(scenes.load("car_gap"), progress=5)
+
+
+def test_broken_stdout_pipe_is_quiet(tool_result, tmp_path):
+    _, path = tool_result
+    env = _subprocess_env(tmp_path)
+    proc = subprocess.Popen([sys.executable, "-m", "ccdrake", "validate", str(path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    proc.stdout.close()  # the reader (`| head -c 10`) is gone before the line is printed
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=300) == 141 and "Traceback" not in err and "BrokenPipe" not in err
+
+
+# "Feedback and first impressions".
+def test_plan_prints_a_set_up_line_first(capsys):
+    assert main(["plan", "car_gap", "--out", os.devnull]) == 0
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("  [")]
+    assert "set-up" in err[0] and "waypoints" in err[0] and "leaf set(s) to glue" in err[0]
+    assert any("leaf set 1 " in ln for ln in err) and not any("leaf set 0" in ln for ln in err)
+
+
+def test_stage_labels_number_leaf_sets_from_one():
+    from ccdrake.result import StageRecord
+
+    rec = StageRecord("interpolate", 0, 0.5, 1, [], "converged", 1, 0.1, 0.0, 0.0)
+    assert rec.label == "leaf set 1"
+    assert dataclasses.replace(rec, kind="final", leaf_set=None).label == "final"
+
+
+def test_bench_progress_lines_with_an_eta_when_not_on_a_terminal(capsys):
+    from ccdrake.bench.runner import _progress
+
+    bar = _progress(3, None, "bench")  # pytest's stderr is no terminal
+    for i, ok in enumerate((True, False)):
+        bar.update({"method": "ccdrake", "problem": f"p/{i}", "success": ok,
+                    "status": "solved" if ok else "infeasible", "time": 1.5})
+    bar.close()
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0] == "bench: 3 task(s) to run"
+    assert lines[1].startswith("[bench 1/3] ccdrake p/0: ok (1.5 s); elapsed 0:00:0")
+    assert "[bench 2/3] ccdrake p/1: infeasible" in lines[2] and "ETA 0:00:0" in lines[2]
+    assert _progress(3, False, "bench") is None
+
+
+def test_view_says_which_url_to_open_and_how_to_stop(tool_result, monkeypatch, capsys):
+    _, path = tool_result
+
+    class FakeMeshcat:
+        def web_url(self):
+            return "http://localhost:7001"
+
+    monkeypatch.setattr("pydrake.geometry.StartMeshcat", lambda: FakeMeshcat())
+    monkeypatch.setattr("ccdrake.viz.animate", lambda *a, **k: None)
+
+    def ctrl_c(_):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("ccdrake.viz.time.sleep", ctrl_c)
+    assert main(["view", str(path)]) == 0
+    err = capsys.readouterr().err
+    assert "open http://localhost:7001 in a browser" in err and "Ctrl-C here to stop" in err
+
+
+def test_export_moveit_writes_the_usual_permissions(tool_result, tmp_path):
+    from ccdrake.scenes.moveit_export import export_moveit
+
+    result, _ = tool_result
+    umask = os.umask(0)
+    os.umask(umask)
+    for f in export_moveit(result.scene_object(), result.path[-1], tmp_path / "m"):
+        assert f.stat().st_mode & 0o777 == 0o666 & ~umask  # 0644 with the usual umask 022
+
+
+def test_numba_kernels_are_cached_per_machine_by_source_and_compiling_is_announced(
+        tmp_path, monkeypatch):
+    import hashlib
+
+    import numba
+
+    from ccdrake import _jit
+    from ccdrake.geometry import _compiled
+
+    monkeypatch.setenv(_jit.ENV_VAR, str(tmp_path / "nb"))
+    loc = _jit.CcdrakeCacheLocator.from_function(_compiled.gjk_batch.py_func, _compiled.__file__)
+    digest = hashlib.sha256(Path(_compiled.__file__).read_bytes()).hexdigest()[:24]
+    assert loc.get_cache_path() == str(tmp_path / "nb" / f"geometry._compiled-{digest}")
+    assert Path(loc.get_cache_path()).is_dir()
+    assert _jit.CcdrakeCacheLocator.from_function(np.linalg.norm, np.linalg.__file__) is None
+    # The notice: once per process, for ccdrake's kernels only, never when loaded from cache.
+    monkeypatch.setitem(_jit._STATE, "announced", False)
+    said = []
+    remove = _jit.on_compile(said.append)
+    try:
+        def not_ours(x):
+            return x + 1
+
+        numba.njit(not_ours)(1)
+        assert not said
+
+        def ours(x):
+            return x + 2
+
+        ours.__module__ = "ccdrake.geometry.fake"
+        numba.njit(ours)(1)
+        numba.njit(ours)(2.5)
+        assert len(said) == 1 and "compiling ccdrake's numba kernels" in said[0]
+    finally:
+        remove()

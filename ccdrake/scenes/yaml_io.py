@@ -136,6 +136,13 @@ def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bo
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
+def parse_yaml_text(text: str) -> Any:
+    """One YAML value as scene files read it (``45e-2`` and ``1e-5`` are numbers; duplicate
+    keys are errors): for command-line values such as ``--param`` and ``--set``. Raises
+    ``yaml.YAMLError`` on bad syntax (the caller names the option)."""
+    return yaml.load(text, Loader=_Loader)
+
+
 def read_yaml(path: str | Path) -> Any:
     """Parse a YAML file; syntax errors and duplicate keys raise ProblemError naming the file."""
     path = Path(path)
@@ -143,6 +150,11 @@ def read_yaml(path: str | Path) -> Any:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from exc
+    except UnicodeDecodeError as exc:
+        raise ProblemError(f"{path}: not a YAML text file (byte {exc.start} is not UTF-8 "
+                           "text: a binary file?)") from None
+    if "\x00" in text:
+        raise ProblemError(f"{path}: not a YAML text file (it holds NUL bytes: a binary file?)")
     try:
         return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as exc:
@@ -317,6 +329,8 @@ def parse_shape(ctx: str, key: str, value: Any, base_dir: Path | None):
         raise _fail(
             ctx, f"{key}.file", f"mesh file type must be one of {list(MESH_SUFFIXES)}", file
         )
+    if path.is_dir():
+        raise _fail(ctx, f"{key}.file", f"{path} is a folder, not a mesh file", file)
     if not path.is_file():
         raise _fail(ctx, f"{key}.file", f"mesh file not found (looked for {path})", file)
     scale = _number(ctx, f"{key}.scale", d.get("scale", 1.0), positive=True)
