@@ -34,6 +34,7 @@ from ccdrake.environment import INTERPOLATED, Environment
 from ccdrake.errors import ProblemError, SettingsError
 from ccdrake.geometry.decompose import DecompositionSettings, decompose_scene
 from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping, front_alpha
+from ccdrake.goal_configs import GoalConfigSettings
 from ccdrake.goals import GoalMargins
 from ccdrake.program import PathProblem
 from ccdrake.result import PlanStatus, Result, StageRecord
@@ -98,6 +99,8 @@ class PlanSettings:
     time_limit : wall-clock budget, s [120]. Read between stages and after every QP of a
         stage's SQP, so a plan ends about one SQP iteration (plus its validation) past the
         limit; Ctrl-C likewise.
+    goal_configs : IK goal configurations of a free-end goal (issue 17, `ccdrake.goal_configs`):
+        the initial path is the line to the best one, the next is tried on failure.
     decomposition, collision, sqp : nested settings. The planner's SQP defaults differ from
         `SQPSettings()`: 30 QP solves, constraint_tol 1e-5 m, qp_margin 2e-5 m, and its ADMM
         stops after 500 iterations (the trust-region test judges the inexact step, which saved
@@ -135,6 +138,7 @@ class PlanSettings:
     arc_margin: bool = True
     max_refinements: int = 1
     time_limit: float = 120.0
+    goal_configs: GoalConfigSettings = field(default_factory=GoalConfigSettings)
     decomposition: DecompositionSettings = field(default_factory=DecompositionSettings)
     collision: CollisionSettings = field(default_factory=CollisionSettings)
     sqp: SQPSettings = field(default_factory=lambda: SQPSettings(
@@ -251,6 +255,11 @@ def plan(scene: Scene | str | os.PathLike, settings: PlanSettings | Mapping | No
                 return Result(status=PlanStatus.INTERRUPTED, path=None, settings=settings.as_dict(),
                               scene=scene_to_dict(scene), message="interrupted before planning began",
                               timings={"total": time.perf_counter() - t_start})
+            if scene.free_goal and settings.goal_configs.enabled and not scene.nonholonomic:
+                from ccdrake.goal_configs import plan_from_goal_configs  # issue 17
+
+                return plan_from_goal_configs(scene, settings, progress, t_start, _Planner,
+                                              _plan_alternatives)
             if isinstance(scene.goal, GoalRegion) and len(scene.goal.alternatives) > 1:
                 return _plan_alternatives(scene, settings, progress, t_start)  # issue 8
             return _Planner(scene, settings, progress, t_start).run()
@@ -280,9 +289,11 @@ def _plan_alternatives(scene, settings, progress, t_start) -> Result:
 
 
 class _Planner:
-    def __init__(self, scene, settings, progress, t_start, goal_set: int = 0) -> None:
+    def __init__(self, scene, settings, progress, t_start, goal_set: int = 0, goal_q=None,
+                 robot=None) -> None:
         self.scene, self.s, self.progress, self.t0 = scene, settings, progress, t_start
         self.goal_set = goal_set  # alternative of a GoalRegion goal (issue 8)
+        self.goal_q, self.given_robot = goal_q, robot  # IK goal configuration (issue 17)
         self.clock = _Clock()
         self.stages: list[StageRecord] = []
         self.d_hat = scene.safe_distance if settings.safe_distance is None else settings.safe_distance
@@ -337,7 +348,7 @@ class _Planner:
 
         s, scene = self.s, self.scene
         t = time.perf_counter()
-        robot = build_robot(scene, decomposition=s.decomposition)
+        robot = self.given_robot or build_robot(scene, decomposition=s.decomposition)
         self.clock.add("robot", time.perf_counter() - t)
         t = time.perf_counter()
         st = check_state(scene, scene.start, robot=robot)
@@ -381,6 +392,8 @@ class _Planner:
         scene = self.scene
         T = problem.T
         X = problem.straight_line() if not problem.free_end else np.tile(scene.start, (T, 1))
+        if problem.free_end and self.goal_q is not None:  # issue 17: the line to an IK goal
+            X = problem.straight_line(self.goal_q)
         if getattr(scene, "nonholonomic", False):  # issue 9 hook: the car drives the line
             from ccdrake.nonholonomic import initial_path
 

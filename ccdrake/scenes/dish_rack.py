@@ -424,16 +424,32 @@ def _goal(lay: RackLayout, rg: RackGeometry, geo: DishGeometry, X_HO: np.ndarray
                       name="dish-rack placement")
 
 
-def _scene(lay: RackLayout, p: DishRackParams, start) -> Scene:
+#: Goal kinds of `dish_rack_scene`: the paper's placement region with its reference-pose cost;
+#: a MoveIt-style pose goal on panda_hand at the reference pose (issue 17: the tool-centre point
+#: in a 1 cm box, absolute orientation tolerances of 0.05 rad); the reference configuration
+#: (IK tracked from the start) as a joint goal.
+GOAL_KINDS = ("placement", "pose", "joint")
+
+
+def _scene(lay: RackLayout, p: DishRackParams, start, goal: str = "placement") -> Scene:
     geo = dish_geometry(lay.dish, p)
     rg = rack_geometry(lay, geo, p)
     X_HO = hand_from_dish(geo, p)
     X_WH_ref = reference_dish_pose(rg, geo) @ np.linalg.inv(X_HO)
     planner = {"path_length_weight": p.path_length_weight, "path_length_frame": "panda_hand_tcp",
                "decomposition": {"max_convex_hull": 10}}
+    if goal == "pose":
+        from ccdrake.scenes.pose_goal import pose_goal_region
+
+        region = pose_goal_region(X_WH_ref, link=HAND, offset=(0.0, 0.0, TCP_OFFSET),
+                                  name="dish-rack pose goal (MoveIt style)")
+    elif goal == "joint":
+        region = _reference_q(X_WH_ref, start)
+    else:
+        region = _goal(lay, rg, geo, X_HO, X_WH_ref, p)
     return Scene(
         robot="franka", start=np.asarray(start, dtype=float),
-        goal=_goal(lay, rg, geo, X_HO, X_WH_ref, p), obstacles=rg.obstacles,
+        goal=region, obstacles=rg.obstacles,
         attached=AttachedObject(lay.dish, geo.shape, HAND, X_HO, touch_links=FINGERS),
         safe_distance=p.safe_distance, finger_opening=geo.finger_opening, planner=planner,
         name=NAME, source=f"generator:{NAME}", seed=lay.seed,
@@ -470,8 +486,14 @@ def _draw(seed: int, params: DishRackParams):
                        f"{params.max_redraws} draws: " + " | ".join(why[-3:]))
 
 
-def dish_rack_scene(seed: int | None = 0, params: DishRackParams | None = None) -> Scene:
-    """The dish-rack scene of ``seed`` (None means 0); see the module docstring."""
+def dish_rack_scene(seed: int | None = 0, params: DishRackParams | None = None,
+                    goal: str = "placement") -> Scene:
+    """The dish-rack scene of ``seed`` (None means 0); see the module docstring. ``goal`` is
+    one of `GOAL_KINDS`: "placement" (default, the paper's region), "pose" (a MoveIt pose
+    goal at the reference pose) or "joint" (the reference configuration)."""
+    if goal not in GOAL_KINDS:
+        raise ProblemError(f"generator {NAME!r}: parameter goal must be one of {GOAL_KINDS}; "
+                           f"got {goal!r}")
     if seed is None:
         seed = 0
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
@@ -481,12 +503,19 @@ def dish_rack_scene(seed: int | None = 0, params: DishRackParams | None = None) 
     if not isinstance(p, DishRackParams):
         raise ProblemError(f"params must be a DishRackParams or None; got {type(p).__name__}")
     lay, start = _draw(int(seed), p)
-    return _scene(lay, p, start)
+    return _scene(lay, p, start, goal)
 
 
 def layout_of(seed: int, params: DishRackParams | None = None) -> RackLayout:
     """The layout `dish_rack_scene` used for ``seed`` (after any redraws)."""
     return _draw(int(seed), params or DishRackParams())[0]
+
+
+def _reference_q(X_WH_ref, start) -> np.ndarray:
+    try:
+        return track_hand_ik(X_WH_ref, start, what="dish-rack reference pose")
+    except ProblemError:
+        return track_hand_ik(X_WH_ref, NOMINAL_Q, what="dish-rack reference pose")
 
 
 def reference_configuration(scene: Scene, params: DishRackParams | None = None) -> np.ndarray:
@@ -495,20 +524,18 @@ def reference_configuration(scene: Scene, params: DishRackParams | None = None) 
     if not isinstance(scene.goal, GoalRegion) or scene.goal.target is None:
         raise ProblemError("reference_configuration needs a dish-rack scene (a GoalRegion with a "
                            "target pose)")
-    try:
-        return track_hand_ik(scene.goal.target.pose, scene.start, what="dish-rack reference pose")
-    except ProblemError:
-        return track_hand_ik(scene.goal.target.pose, NOMINAL_Q, what="dish-rack reference pose")
+    return _reference_q(scene.goal.target.pose, scene.start)
 
 
-def generate(seed: int | None = None) -> Scene:
-    """Registry entry point: ``load("dish-rack", seed=k)``."""
-    return dish_rack_scene(seed)
+def generate(seed: int | None = None, goal: str = "placement") -> Scene:
+    """Registry entry point: ``load("dish-rack", seed=k)``; ``--param goal=pose`` gives the
+    MoveIt-style pose goal, ``goal=joint`` the reference configuration (`GOAL_KINDS`)."""
+    return dish_rack_scene(seed, goal=goal)
 
 
 register_generator(NAME, generate)
 
-__all__ = ["DISHES", "NAME", "N_RACKS", "DishGeometry", "DishRackParams", "RackGeometry",
+__all__ = ["DISHES", "GOAL_KINDS", "NAME", "N_RACKS", "DishGeometry", "DishRackParams", "RackGeometry",
            "RackLayout", "dish_geometry", "dish_rack_scene", "generate", "hand_from_dish",
            "layout_of", "rack_geometry", "reference_configuration", "reference_dish_pose",
            "sample_layout", "start_dish_pose"]
