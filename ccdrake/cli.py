@@ -311,6 +311,8 @@ def _add_export_moveit(p: argparse.ArgumentParser) -> None:
     p.add_argument("--index", type=int, default=1, help="the NNNN of the file names (default 1)")
     p.add_argument("--allow-invalid", action="store_true",
                    help="export even when the saved path does not validate")
+    p.add_argument("--pose-goal", action="store_true", help="write the goal as a MoveIt pose goal "
+                   "(panda_hand at the final configuration: 1 cm box, 0.05 rad) instead of joints")
 
 
 @_register("export-moveit", "write a result's scene and found final configuration as a MoveIt "
@@ -332,7 +334,8 @@ def _run_export_moveit(args: argparse.Namespace) -> int:
             raise ProblemError(f"{args.result}: the saved path does not validate, so its final "
                                f"configuration is no goal to hand on ({val.summary()}); pass "
                                "--allow-invalid to export it anyway")
-    sp, rp = export_moveit(scene, result.path[-1], args.out_dir, args.index)
+    sp, rp = export_moveit(scene, result.path[-1], args.out_dir, args.index,
+                           goal="pose" if args.pose_goal else "joint")
     print(f"wrote {sp} and {rp} (goal: the final configuration of {args.result}; safe distance "
           f"{scene.safe_distance} m is not part of MoveIt files)")
     return EXIT_OK

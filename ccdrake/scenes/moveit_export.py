@@ -5,7 +5,8 @@ that `ccdrake.scenes.from_moveit` reads back: obstacles as primitives (box, sphe
 inline meshes (vertices scaled, triangles), the attached object on its link (header frame the
 link), the start state, and a goal of joint constraints on the seven arm joints at ``goal_q``
 (zero tolerances). This is the paper's Table II protocol: the final configuration our planner
-found for a pose or placement goal becomes the joint goal every other planner is given.
+found for a pose or placement goal becomes the joint goal every other planner is given. With
+``goal="pose"`` the goal is instead the MoveIt pose goal of the hand at ``goal_q`` (issue 17).
 
 MoveIt files carry no safe distance; pass ``safe_distance=scene.safe_distance`` to
 `from_moveit` when reading them back.
@@ -21,7 +22,7 @@ import numpy as np
 import yaml
 
 from ccdrake.errors import ProblemError
-from ccdrake.scenes.model import Box, Cylinder, MeshShape, Scene, Sphere
+from ccdrake.scenes.model import Box, Cylinder, GoalSet, JointConstraint, MeshShape, Scene, Sphere
 from ccdrake.scenes.yaml_io import matrix_to_quaternion
 
 ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
@@ -63,6 +64,15 @@ def _collision_object(scene: Scene, oid: str, shape, X: np.ndarray, frame: str) 
             pose_key: [pose]}
 
 
+def _goal_set(q: np.ndarray, goal: str) -> GoalSet:
+    if goal == "pose":
+        from ccdrake.scenes.pose_goal import hand_pose, pose_goal_set
+
+        return pose_goal_set(hand_pose(q), name="pose goal")
+    return GoalSet(joints=tuple(JointConstraint(i, float(v), name=j)
+                                for i, (j, v) in enumerate(zip(ARM_JOINTS, q))))
+
+
 def _write(path: Path, data: dict) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}-", suffix=".tmp")
     try:
@@ -74,12 +84,58 @@ def _write(path: Path, data: dict) -> None:
         raise ProblemError(f"cannot write {path} ({exc})") from exc
 
 
-def export_moveit(scene: Scene, goal_q, out_dir: str | Path, index: int = 1) -> tuple[Path, Path]:
+def _vec3(v) -> dict:
+    return {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}
+
+
+def goal_set_message(goal_set: GoalSet) -> dict:
+    """A `GoalSet` as a moveit_msgs/Constraints mapping (world frame), as `from_moveit` reads
+    it: position constraints with their region primitives and poses, orientation constraints
+    with absolute tolerances and their parameterization, joint constraints."""
+    kinds = {"box": "box", "sphere": "sphere", "cylinder": "cylinder"}
+    pos = [{"link_name": pc.link, "header": {"frame_id": "world"},
+            "target_point_offset": _vec3(pc.offset),
+            "constraint_region": {
+                "primitives": [{"type": kinds[r.kind], "dimensions": [float(v) for v in r.dims]}
+                               for r in pc.regions],
+                "primitive_poses": [_pose(r.pose) for r in pc.regions]},
+            "weight": 1.0} for pc in goal_set.position]
+    ori = [{"link_name": oc.link, "header": {"frame_id": "world"},
+            "orientation": dict(zip("xyzw", (float(v) for v in
+                                              matrix_to_quaternion(oc.rotation)))),
+            "absolute_x_axis_tolerance": float(oc.tolerance[0]),
+            "absolute_y_axis_tolerance": float(oc.tolerance[1]),
+            "absolute_z_axis_tolerance": float(oc.tolerance[2]),
+            "parameterization": 0 if oc.parameterization == "xyz_euler" else 1,
+            "weight": 1.0} for oc in goal_set.orientation]
+    if goal_set.axes:
+        raise ProblemError("export_moveit: axis constraints have no MoveIt message")
+    joints = [{"joint_name": ARM_JOINTS[jc.index], "position": float(jc.position),
+               "tolerance_above": float(jc.above), "tolerance_below": float(jc.below),
+               "weight": 1.0} for jc in goal_set.joints]
+    out = {}
+    if joints:
+        out["joint_constraints"] = joints
+    if pos:
+        out["position_constraints"] = pos
+    if ori:
+        out["orientation_constraints"] = ori
+    return out
+
+
+def export_moveit(scene: Scene, goal_q, out_dir: str | Path, index: int = 1, *,
+                  goal: str = "joint") -> tuple[Path, Path]:
     """Write ``out_dir/sceneNNNN.yaml`` and ``requestNNNN.yaml`` (NNNN = ``index``, 4 digits).
 
-    ``goal_q`` (7,) is the joint goal of the request (for example a result's final
-    configuration). Only the Franka is supported (MoveIt's panda_arm group). Returns the paths.
+    ``goal_q`` (7,) is the goal of the request (for example a result's final configuration):
+    with ``goal="joint"`` as joint constraints (zero tolerances, Table II); with
+    ``goal="pose"`` as the MoveIt pose goal of ``panda_hand`` there (`scenes.pose_goal`: the
+    tool-centre point in a 1 cm box, absolute orientation tolerances of 0.05 rad), the request
+    most MoveIt users send. Only the Franka is supported (MoveIt's panda_arm group). Returns
+    the paths.
     """
+    if goal not in ("joint", "pose"):
+        raise ProblemError(f"export_moveit: goal must be 'joint' or 'pose'; got {goal!r}")
     if scene.robot != "franka":
         raise ProblemError(f"export_moveit: only Franka scenes can be written as MoveIt files; "
                            f"scene {scene.name!r} is a {scene.robot}")
@@ -116,9 +172,7 @@ def export_moveit(scene: Scene, goal_q, out_dir: str | Path, index: int = 1) -> 
     request = {
         "group_name": "panda_arm",
         "start_state": {"joint_state": joints},
-        "goal_constraints": [{"joint_constraints": [
-            {"joint_name": j, "position": float(v), "tolerance_above": 0.0,
-             "tolerance_below": 0.0, "weight": 1.0} for j, v in zip(ARM_JOINTS, q)]}],
+        "goal_constraints": [goal_set_message(_goal_set(q, goal))],
         "allowed_planning_time": 60.0,
         "num_planning_attempts": 1,
     }
@@ -128,4 +182,4 @@ def export_moveit(scene: Scene, goal_q, out_dir: str | Path, index: int = 1) -> 
     return sp, rp
 
 
-__all__ = ["export_moveit"]
+__all__ = ["export_moveit", "goal_set_message"]
