@@ -62,7 +62,9 @@ class GoalConfigSettings:
     wanted : stop once this many distinct configurations with the wanted clearance are
         found [3].
     max_tries : goal configurations the planner tries, best first, before giving up [3].
-    time_limit : s, budget of the IK search (also capped by the plan's time left) [2.0].
+    time_limit : s, the search stops after this once it holds a configuration [2.0].
+    max_time : s, and after this in any case (the planner also caps it at a quarter of the
+        plan's time limit) [10.0].
     random_seed : seed of the random IK seeds (the search is deterministic) [0].
     min_distance : m, wanted signed distance to obstacles and between robot parts; None takes
         the plan's safe distance d_hat plus ``distance_margin`` [None].
@@ -86,6 +88,7 @@ class GoalConfigSettings:
     wanted: int = 3
     max_tries: int = 3
     time_limit: float = 2.0
+    max_time: float = 10.0
     random_seed: int = 0
     min_distance: float | None = None
     distance_margin: float = 5e-4
@@ -112,6 +115,7 @@ class GoalConfigSettings:
         for key in ("max_solves", "wanted", "max_tries"):
             need(getattr(self, key) >= 1, key, ">= 1")
         need(self.time_limit > 0, "time_limit", "> 0 s")
+        need(self.max_time >= self.time_limit, "max_time", ">= time_limit (s)")
         need(self.min_distance is None or self.min_distance >= 0, "min_distance", "None or >= 0 m")
         for key in ("distance_margin", "position_margin", "angle_margin", "dedup_tolerance"):
             need(getattr(self, key) >= 0, key, ">= 0")
@@ -353,7 +357,7 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
 
     ``robot`` reuses a built RobotModel (the validator's plant is built from it); ``d_hat``
     (m) sets the wanted clearance (``settings.min_distance`` None: d_hat + distance_margin;
-    d_hat None: the scene's safe distance); ``time_limit`` (s) caps ``settings.time_limit``.
+    d_hat None: the scene's safe distance); ``time_limit`` (s) caps ``settings.max_time``.
     Never raises for an unreachable goal: the result is then empty and its message says why.
     """
     from ccdrake.validation import validator_for
@@ -367,7 +371,8 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
     start = np.asarray(scene.start, dtype=float)
     d_hat = float(scene.safe_distance if d_hat is None else d_hat)
     want_d = st.min_distance if st.min_distance is not None else d_hat + st.distance_margin
-    budget = st.time_limit if time_limit is None else min(st.time_limit, float(time_limit))
+    hard = st.max_time if time_limit is None else min(st.max_time, float(time_limit))
+    soft = min(st.time_limit, hard)
     target = goals.region_target(goal) if isinstance(goal, GoalRegion) else None
     solver, options = _solver()
     for gs in sets:  # unknown frames: a clear error before any solve
@@ -396,7 +401,7 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
         chk = validator.check_state(q)
         if chk.valid and clear(chk) >= want_d:
             return q, chk
-        ok2, q2 = program(a, ch, True).solve(q, pull, solver, options)
+        _, q2 = program(a, ch, True).solve(q, pull, solver, options)
         q2 = np.clip(q2, robot.lower, robot.upper)
         chk2 = validator.check_state(q2)
         return (q2, chk2) if (chk2.valid or not chk.valid) else (q, chk)
@@ -422,7 +427,8 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
     worst: dict[str, str] = {}
     solves = 0
     for i, seed in enumerate(seeds):
-        if time.perf_counter() - t0 > budget:
+        dt = time.perf_counter() - t0
+        if dt > hard or (kept and dt > soft):
             break
         if sum(k[4] >= want_d for k in kept) >= st.wanted:
             break
@@ -445,7 +451,7 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
         return (k[4] < want_d, round(k[3], 2), -k[4])
 
     kept.sort(key=rank)
-    if kept and not st.pull_to_start and time.perf_counter() - t0 <= budget:
+    if kept and not st.pull_to_start and time.perf_counter() - t0 <= soft:
         q0, a0, ch0 = kept[0][:3]  # the best, polished towards the start (one more solve)
         res = attempt(a0, ch0, q0, start)
         if reject(a0, res) is None:
@@ -500,7 +506,7 @@ def plan_from_goal_configs(scene, settings, progress, t_start, planner_cls, alte
     d_hat = scene.safe_distance if settings.safe_distance is None else settings.safe_distance
     left = settings.time_limit - (time.perf_counter() - t_start)
     found = find_goal_configs(scene, robot=robot, settings=st, d_hat=d_hat,
-                              time_limit=max(min(st.time_limit, 0.5 * left), 1e-3))
+                              time_limit=max(min(0.25 * settings.time_limit, 0.5 * left), 1e-3))
     info = {"goal_configs_found": found.found, "goal_configs": found.as_dict()}
     log.info("goal configurations: %s", found.message)
     if not found.found:

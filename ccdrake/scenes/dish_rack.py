@@ -21,7 +21,10 @@ Seeds 0..59 are the benchmark set: 20 racks x 3 dishes, ``seed = 3 * rack + dish
   validator (`ccdrake.goals`); the final configuration is free. Its ``target`` is the paper's
   reference pose (hand pose with the dish centred in the slot, plane along the slot), a cost
   weighted in position and orientation; the scene's ``planner`` block adds the Cartesian path
-  length of the held dish (at the grasp point, ``panda_hand_tcp``).
+  length of the held dish (at the grasp point, ``panda_hand_tcp``). ``goal="pose"``
+  (``--param goal=pose``) replaces it by a MoveIt pose goal on ``panda_hand`` at the reference
+  pose (the tool-centre point in a 1 cm box, absolute orientation tolerances of 0.05 rad;
+  issue 17), ``goal="joint"`` by the reference configuration as a joint goal.
 
 Meshes are written to the ccdrake cache by `dish_meshes.cached_obj` (deterministic from the
 parameters, atomic); nothing downloads. The reference configuration (IK, tracked from the start)
