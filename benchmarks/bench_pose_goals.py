@@ -154,6 +154,8 @@ def main(argv=None) -> int:
     with out.open("w") as fh:
         for fam, name, sc in probs:
             for mode in modes:
+                if fam == "placement" and mode == "joint":  # the same runs as dish's joint
+                    continue
                 r = run_one(fam, name, sc["joint" if mode == "joint" else "pose"], mode,
                             a.time_limit)
                 rows.append(r)

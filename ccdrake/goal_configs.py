@@ -63,8 +63,8 @@ class GoalConfigSettings:
         found [3].
     max_tries : goal configurations the planner tries, best first, before giving up [3].
     time_limit : s, the search stops after this once it holds a configuration [2.0].
-    max_time : s, and after this in any case (the planner also caps it at a quarter of the
-        plan's time limit) [10.0].
+    max_time : s, and after this (or ``time_limit`` if larger) in any case; the planner also
+        caps it at a quarter of the plan's time limit [10.0].
     random_seed : seed of the random IK seeds (the search is deterministic) [0].
     min_distance : m, wanted signed distance to obstacles and between robot parts; None takes
         the plan's safe distance d_hat plus ``distance_margin`` [None].
@@ -115,7 +115,7 @@ class GoalConfigSettings:
         for key in ("max_solves", "wanted", "max_tries"):
             need(getattr(self, key) >= 1, key, ">= 1")
         need(self.time_limit > 0, "time_limit", "> 0 s")
-        need(self.max_time >= self.time_limit, "max_time", ">= time_limit (s)")
+        need(self.max_time > 0, "max_time", "> 0 s")
         need(self.min_distance is None or self.min_distance >= 0, "min_distance", "None or >= 0 m")
         for key in ("distance_margin", "position_margin", "angle_margin", "dedup_tolerance"):
             need(getattr(self, key) >= 0, key, ">= 0")
@@ -371,7 +371,8 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
     start = np.asarray(scene.start, dtype=float)
     d_hat = float(scene.safe_distance if d_hat is None else d_hat)
     want_d = st.min_distance if st.min_distance is not None else d_hat + st.distance_margin
-    hard = st.max_time if time_limit is None else min(st.max_time, float(time_limit))
+    hard = max(st.max_time, st.time_limit)
+    hard = hard if time_limit is None else min(hard, float(time_limit))
     soft = min(st.time_limit, hard)
     target = goals.region_target(goal) if isinstance(goal, GoalRegion) else None
     solver, options = _solver()
