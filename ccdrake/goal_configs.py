@@ -80,7 +80,10 @@ class GoalConfigSettings:
         frame in a cube of this half-side [0.002].
     pose_orientation_tolerance : rad, and its rotation within this angle [0.01].
     pull_to_start : every seed's cost pulls towards the start; False pulls each towards its
-        own seed (distinct basins) and then polishes the answer towards the start [False].
+        own seed (distinct basins) and then polishes the best answer towards the start [False].
+    centre_weight : rad^2 of joint motion the IK trades for moving a region's point by its
+        smallest half-size towards the centre (or a link by its smallest tolerance towards the
+        target rotation); 0 leaves only the joint distance [1.0].
     """
 
     enabled: bool = True
@@ -100,6 +103,7 @@ class GoalConfigSettings:
     pose_position_tolerance: float = 0.002
     pose_orientation_tolerance: float = 0.01
     pull_to_start: bool = False
+    centre_weight: float = 1.0
 
     _LABEL = "goal_configs"
 
@@ -117,7 +121,8 @@ class GoalConfigSettings:
         need(self.time_limit > 0, "time_limit", "> 0 s")
         need(self.max_time > 0, "max_time", "> 0 s")
         need(self.min_distance is None or self.min_distance >= 0, "min_distance", "None or >= 0 m")
-        for key in ("distance_margin", "position_margin", "angle_margin", "dedup_tolerance"):
+        for key in ("distance_margin", "position_margin", "angle_margin", "dedup_tolerance",
+                    "centre_weight"):
             need(getattr(self, key) >= 0, key, ">= 0")
         need(self.influence > 0, "influence", "> 0 m")
         need(0 < self.attempt_share <= 1, "attempt_share", "in (0, 1]")
@@ -260,6 +265,8 @@ class _Program:
         self.seed_cost = prog.AddQuadraticErrorCost(np.eye(n), np.zeros(n), q)
         if target is not None:  # the region's reference pose (dish-rack): a soft pull
             self._target_cost(plant, target, n)
+        if st.centre_weight > 0:  # towards the region's centre, away from its boundary
+            self._centre_cost(plant, goal_set, choice, st.centre_weight)
 
     def _rows(self, robot, gs: GoalSet, st) -> None:
         """The goal set's exact rows (`goals.goal_rows`) as a Drake constraint with their
@@ -291,6 +298,30 @@ class _Program:
         for p, w in pts:
             self.ik.AddPositionCost(world, X[:3, :3] @ p + X[:3, 3], frame, p,
                                     np.asfortranarray(w * np.eye(3)))
+
+    def _centre_cost(self, plant, goal_set: GoalSet, choice, w: float) -> None:
+        """``w |p - c|^2 / s^2`` per position constraint (c its primitive's centre, s the
+        primitive's smallest half-size) and ``w theta^2 / t^2`` per orientation constraint with
+        no free axis (theta the angle to its target, t its smallest tolerance; as Drake's
+        ``2 w / t^2 (1 - cos theta)``): a unit cost is the region's own size, so the answer
+        sits inside it rather than on the boundary nearest the seed (where a slot's tines
+        are)."""
+        from pydrake.math import RotationMatrix
+
+        world = plant.world_frame()
+        for pc, k in zip(goal_set.position, choice):
+            prim = pc.regions[k]
+            half = {"box": min(prim.dims) / 2, "sphere": prim.dims[0]}.get(
+                prim.kind, min(prim.dims[0] / 2, prim.dims[-1]))
+            self.ik.AddPositionCost(world, prim.pose[:3, 3], plant.GetFrameByName(pc.link),
+                                    pc.offset, np.asfortranarray(w / half**2 * np.eye(3)))
+        for oc in goal_set.orientation:
+            t = float(oc.tolerance.min())
+            if np.any(oc.tolerance >= math.pi) or t <= 0:
+                continue
+            self.ik.AddOrientationCost(world, RotationMatrix(oc.rotation),
+                                       plant.GetFrameByName(oc.link), RotationMatrix(),
+                                       2 * w / t**2)
 
     def solve(self, q_seed: np.ndarray, q_pull: np.ndarray, solver, options):
         n = q_seed.shape[0]
@@ -329,6 +360,13 @@ def _context(validator):
     if ctx is None:
         ctx = _CONTEXTS[validator] = validator.sd.context.Clone()
     return ctx
+
+
+def _short(summary: str, keep: int = 3) -> str:
+    """The first ``keep`` parts of a state check's summary (deepest contacts first)."""
+    parts = summary.split("; ")
+    return "; ".join(parts[:keep]) + (f"; and {len(parts) - keep} more" if len(parts) > keep
+                                      else "")
 
 
 def _choices(goal_set: GoalSet) -> list[tuple[int, ...]]:
@@ -393,29 +431,33 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
         return float(min(chk.min_clearance, chk.min_self_clearance))
 
     def attempt(a, ch, seed, pull):
-        """(q, state check) from one seed: the solve without the distance constraint, then,
-        if that leaves the wanted clearance, with it from there; None if the solver failed."""
+        """(q, state check, the first solve's check) from one seed: the solve without the
+        distance constraint, then, if that leaves the wanted clearance, with it from there;
+        None if the first solve failed."""
         ok, q = program(a, ch, False).solve(seed, pull, solver, options)
         if not ok:
             return None
         q = np.clip(q, robot.lower, robot.upper)
         chk = validator.check_state(q)
         if chk.valid and clear(chk) >= want_d:
-            return q, chk
+            return q, chk, chk
         _, q2 = program(a, ch, True).solve(q, pull, solver, options)
         q2 = np.clip(q2, robot.lower, robot.upper)
         chk2 = validator.check_state(q2)
-        return (q2, chk2) if (chk2.valid or not chk.valid) else (q, chk)
+        return (q2, chk2, chk) if (chk2.valid or not chk.valid) else (q, chk, chk)
 
     def reject(a, res) -> str | None:
         if res is None:
             return "solver"
-        q, chk = res
+        q, chk, first = res
         if not chk.valid:
-            worst.setdefault("collision", chk.summary())
+            worst.setdefault("collision", _short(chk.summary()))
             return "collision"
         reach = goals.check_set(robot, sets[a], q)
         if not reach.ok:
+            if not first.valid:  # inside the region it collided; out of it, it missed
+                worst.setdefault("collision", "inside the region: " + _short(first.summary()))
+                return "collision"
             worst.setdefault("region", reach.message)
             return "region"
         return None
@@ -442,7 +484,7 @@ def find_goal_configs(scene, *, robot=None, settings: GoalConfigSettings | None 
         if why is not None:
             rejected[why] += 1
             continue
-        q, chk = res
+        q, chk, _ = res
         if any(np.max(np.abs(q - k[0])) < st.dedup_tolerance for k in kept):
             rejected["duplicate"] += 1
             continue
