@@ -84,6 +84,10 @@ class GoalConfigSettings:
     centre_weight : rad^2 of joint motion the IK trades for moving a region's point by its
         smallest half-size towards the centre (or a link by its smallest tolerance towards the
         target rotation); 0 leaves only the joint distance [1.0].
+    target_scale : factor on a region's reference-pose weights (`GoalRegion.target`, 1/m^2 and
+        1/rad^2) in the IK cost, where they compete with rad^2 of joint motion; 100 put the
+        dish-rack placements at the reference pose, with no gain in planning (6/6 either way,
+        medians within noise, benchmarks/README.md) [1].
     """
 
     enabled: bool = True
@@ -104,6 +108,7 @@ class GoalConfigSettings:
     pose_orientation_tolerance: float = 0.01
     pull_to_start: bool = False
     centre_weight: float = 1.0
+    target_scale: float = 1.0
 
     _LABEL = "goal_configs"
 
@@ -122,7 +127,7 @@ class GoalConfigSettings:
         need(self.max_time > 0, "max_time", "> 0 s")
         need(self.min_distance is None or self.min_distance >= 0, "min_distance", "None or >= 0 m")
         for key in ("distance_margin", "position_margin", "angle_margin", "dedup_tolerance",
-                    "centre_weight"):
+                    "centre_weight", "target_scale"):
             need(getattr(self, key) >= 0, key, ">= 0")
         need(self.influence > 0, "influence", "> 0 m")
         need(0 < self.attempt_share <= 1, "attempt_share", "in (0, 1]")
@@ -264,7 +269,7 @@ class _Program:
             ik.AddMinimumDistanceLowerBoundConstraint(float(min_distance), float(st.influence))
         self.seed_cost = prog.AddQuadraticErrorCost(np.eye(n), np.zeros(n), q)
         if target is not None:  # the region's reference pose (dish-rack): a soft pull
-            self._target_cost(plant, target, n)
+            self._target_cost(plant, target, n, st.target_scale)
         if st.centre_weight > 0:  # towards the region's centre, away from its boundary
             self._centre_cost(plant, goal_set, choice, st.centre_weight)
 
@@ -284,7 +289,7 @@ class _Program:
 
         self.prog.AddConstraint(rows, lo, hi, self.q)
 
-    def _target_cost(self, plant, target: PoseGoal, n: int) -> None:
+    def _target_cost(self, plant, target: PoseGoal, n: int, scale: float) -> None:
         """The region's reference pose as Drake position costs on the target frame: its origin
         (``w_p |dp|^2``) and, unless the orientation weight is 0, three points L = 0.1 m along
         its axes (``sum |dp_i|^2 = 2 L^2 theta^2`` for a small rotation theta, so each is
@@ -292,9 +297,9 @@ class _Program:
         X = np.asarray(target.pose)
         frame, world = plant.GetFrameByName(target.frame), plant.world_frame()
         L = 0.1
-        pts = [(np.zeros(3), target.position_weight)]
+        pts = [(np.zeros(3), scale * target.position_weight)]
         if target.orientation_weight > 0:
-            pts += [(L * e, target.orientation_weight / (2 * L * L)) for e in np.eye(3)]
+            pts += [(L * e, scale * target.orientation_weight / (2 * L * L)) for e in np.eye(3)]
         for p, w in pts:
             self.ik.AddPositionCost(world, X[:3, :3] @ p + X[:3, 3], frame, p,
                                     np.asfortranarray(w * np.eye(3)))
