@@ -20,13 +20,16 @@ attached object and the scene's obstacles in one SceneGraph) solves
   and self-collision pair of the validator's filter (`AddMinimumDistanceLowerBoundConstraint`);
 
 each region shrunk by a margin, from several seeds (the start, the middle of the joint range,
-random ones from a fixed seed) with SNOPT, cost ``|q - seed|^2`` (plus the region's reference
-pose, if any). A solve is first made without the distance constraint (milliseconds); only a
-configuration in collision is re-solved with it. A configuration is kept only when the
+random ones from a fixed seed) with SNOPT, cost ``|q - seed|^2`` plus a pull towards the
+region's centre (scaled by the region's size, so the answer does not sit on the boundary
+nearest the seed, against a slot's tines) and the region's reference pose, if any. Each seed
+first solves without the distance constraint (milliseconds); only an answer closer than the
+wanted clearance is re-solved with it. Random seeds pull towards themselves (distinct
+basins); the best answer is then polished towards the start. A configuration is kept only when the
 independent checker accepts it (`ccdrake.validation.check_state`) AND it reaches the region
-exactly (`ccdrake.goals.check_set`); the kept ones are deduplicated and ranked by joint distance
-from the start (clearance breaking near-ties), configurations with at least the wanted
-clearance first.
+exactly (`ccdrake.goals.check_set`); the kept ones are deduplicated and ranked: the wanted
+clearance first, then joint distance from the start (to 0.01 rad), then clearance. The search
+stops with ``wanted`` configurations, after ``max_solves`` seeds, or on its time budget.
 
 `plan_from_goal_configs` is the planner's use of them: the straight line from the start to the
 best configuration is the initial path (the SQP still keeps the end free inside the region), the
