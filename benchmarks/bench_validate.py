@@ -3,6 +3,15 @@
 Run: ``python benchmarks/bench_validate.py [--repeat N] [--json OUT]``. Target: a validation
 under 1 s (after the one-time scene build, which is reported apart). Prints one table; the
 figures depend on the machine (2 shared cores where the project was written).
+
+Dense against certified validation (issue 16) on recorded planner paths:
+
+    python benchmarks/bench_validate.py --paths benchmarks/results/validate_paths_mbm60.npz [--limit N]
+
+times both methods on every path in the file (`benchmarks/validation_paths.py plan` writes
+them), in one process, alternating, median of ``--repeat`` runs each after a warm-up (the
+scene's validator is built first and not timed), checks that the verdicts agree, and prints
+per-path rows and the medians and ratio.
 """
 
 from __future__ import annotations
@@ -69,11 +78,81 @@ def _time(fn, repeat: int) -> tuple[float, float]:
     return statistics.median(times), min(times)
 
 
+def compare_paths(files: list[str], repeat: int, limit: int | None, out: str | None) -> int:
+    """Dense vs certified validation time per recorded path (see the module docstring)."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from validation_paths import load_paths, scene_of
+
+    from ccdrake.validation import validator_for
+
+    records = [r for f in files for r in load_paths(f)]
+    if limit:
+        records = records[:limit]
+    dense, cert = ValidationSettings(method="dense"), ValidationSettings(method="certified")
+    rows = []
+    print(f"{'path':<44} {'T':>3} {'valid':>5} {'dense ms':>9} {'cert ms':>8} {'ratio':>6} "
+          f"{'checks':>11} {'clear mm d/c':>15}")
+    for rec in records:
+        scene = scene_of(rec["spec"])
+        v = validator_for(scene)
+        P = rec["path"]
+        d, c = v.validate(P, dense), v.validate(P, cert)  # warm-up (and the verdicts)
+        td, tc = [], []
+        for _ in range(repeat):
+            t = time.perf_counter()
+            v.validate(P, dense)
+            td.append(time.perf_counter() - t)
+            t = time.perf_counter()
+            v.validate(P, cert)
+            tc.append(time.perf_counter() - t)
+        row = {"spec": rec["spec"], "kind": rec.get("kind", "planned"), "T": int(P.shape[0]),
+               "dense_valid": d.valid, "cert_valid": c.valid,
+               "dense_s": statistics.median(td), "cert_s": statistics.median(tc),
+               "dense_checks": d.n_checks, "cert_checks": c.n_checks, "cert_fallback": c.n_fallback,
+               "dense_clear": d.min_clearance, "cert_clear": c.min_clearance,
+               "dense_self": d.min_self_clearance, "cert_self": c.min_self_clearance}
+        rows.append(row)
+        flag = "" if d.valid == c.valid else "  VERDICTS DIFFER"
+        print(f"{rec['spec'][:44]:<44} {row['T']:>3} {d.valid!s:>5} {1e3 * row['dense_s']:9.1f} "
+              f"{1e3 * row['cert_s']:8.1f} {row['dense_s'] / row['cert_s']:6.1f} "
+              f"{d.n_checks:>5}/{c.n_checks:<5} {1e3 * d.min_clearance:7.3f}/{1e3 * c.min_clearance:<7.3f}"
+              f"{flag}", flush=True)
+    md = statistics.median(r["dense_s"] for r in rows)
+    mc = statistics.median(r["cert_s"] for r in rows)
+    ratios = [r["dense_s"] / r["cert_s"] for r in rows]
+    differ = sum(r["dense_valid"] != r["cert_valid"] for r in rows)
+    summary = {
+        "paths": len(rows), "valid": sum(r["dense_valid"] for r in rows),
+        "verdicts_differ": differ,
+        "dense_median_ms": 1e3 * md, "cert_median_ms": 1e3 * mc,
+        "cert_max_ms": 1e3 * max(r["cert_s"] for r in rows),
+        "ratio_of_medians": md / mc, "median_ratio": statistics.median(ratios),
+        "min_ratio": min(ratios),
+        "max_clearance_diff_mm": 1e3 * max(abs(r["dense_clear"] - r["cert_clear"]) for r in rows),
+        "host": platform.node(), "cpu": platform.processor() or platform.machine(),
+        "repeat": repeat,
+    }
+    for k, val in summary.items():
+        print(f"{k:<24} {val:.4g}" if isinstance(val, float) else f"{k:<24} {val}")
+    if out:
+        with open(out, "w") as fh:
+            json.dump({"summary": summary, "rows": rows}, fh, indent=1)
+    return 1 if differ else 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--json", default=None, help="write the figures to this JSON file")
+    ap.add_argument("--paths", action="append", default=None,
+                    help="recorded paths (npz); compare dense and certified validation on them")
+    ap.add_argument("--limit", type=int, default=None, help="only the first N recorded paths")
     args = ap.parse_args(argv)
+    if args.paths:
+        return compare_paths(args.paths, args.repeat, args.limit, args.json)
 
     scene = shelf_scene()
     path = np.linspace(READY, GOAL, 32)

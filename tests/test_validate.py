@@ -37,15 +37,21 @@ def _franka(obstacles=(), **kw) -> Scene:
     return Scene(robot="franka", start=READY, goal=READY, obstacles=tuple(obstacles), **kw)
 
 
+DENSE = ValidationSettings(method="dense")
+
+
 # ---------------------------------------------------------------------------- basics
-def test_clear_path_is_valid_and_dense():
+@pytest.mark.parametrize("method", ["dense", "certified"])
+def test_clear_path_is_valid_and_dense(method):
     table = Obstacle("table", Box((1.0, 1.0, 0.05)), _pose((0.4, 0, -0.1)))
     q1 = READY.copy()
     q1[0] = 1.0
-    v = validate(_franka([table]), np.linspace(READY, q1, 5), check_ends=False)
-    assert v.valid and v.first_violation is None and v.certified
-    # The hand sweeps about 0.5 m: at 2 mm per check that needs more than 200 checks.
-    assert v.n_checks > 200
+    v = validate(_franka([table]), np.linspace(READY, q1, 5), check_ends=False,
+                 settings=ValidationSettings(method=method))
+    assert v.valid and v.first_violation is None and v.certified and v.method == method
+    # The hand sweeps about 0.5 m: at 2 mm per check that needs more than 200 checks; the
+    # certified method, far from everything, a handful.
+    assert v.n_checks > 200 if method == "dense" else 2 <= v.n_checks < 50
     assert v.min_clearance == pytest.approx(0.05)  # capped at max_distance: the table is far
     assert 0 < v.min_self_clearance <= 0.05
     text = v.summary()
@@ -105,8 +111,9 @@ def test_shallow_graze_between_waypoints_is_caught_car():
     assert f.path_fraction == pytest.approx((1.0 - 0.225) / 2.0, abs=0.002)
 
 
+@pytest.mark.parametrize("method", ["dense", "certified"])
 @pytest.mark.parametrize("seed", range(3))
-def test_small_obstacle_on_a_corner_arc_is_never_missed(seed):
+def test_small_obstacle_on_a_corner_arc_is_never_missed(seed, method):
     # A 1.5 mm sphere on the arc of the car's corner while the car spins in place: with at most
     # 2 mm of corner motion per check, some check must overlap it.
     rng = np.random.default_rng(seed)
@@ -117,9 +124,12 @@ def test_small_obstacle_on_a_corner_arc_is_never_missed(seed):
     ball = Obstacle("ball", Sphere(0.0015), _pose((r * np.cos(phi), r * np.sin(phi), 0.05)))
     scene = _car([ball])
     path = np.array([[0, 0, 0.0], [0, 0, 1.2]])
-    v = validate(scene, path)
+    v = validate(scene, path, settings=ValidationSettings(method=method))
     assert not v.valid and v.first_violation.bodies == ("car", "ball")
-    assert v.n_checks >= r * 1.2 / 0.002
+    if method == "dense":
+        assert v.n_checks >= r * 1.2 / 0.002
+    else:  # the dense samples where the corner passes the ball, certified steps elsewhere
+        assert 0 < v.n_fallback < r * 1.2 / 0.002
 
 
 def test_self_collision_detected():
@@ -262,9 +272,13 @@ def test_validator_reuse_and_result_objects():
     class Result:
         path = np.array([[0.0, 0, 0], [0.5, 0, 0]])
 
-    v = val.validate(Result(), ValidationSettings(max_distance=0.3), check_ends=False)
+    v = val.validate(Result(), ValidationSettings(max_distance=0.3, method="dense"),
+                     check_ends=False)
     assert v.valid and v.min_clearance == pytest.approx(1.0 - 0.05 - 0.2 - 0.5, abs=1e-9)
     assert v.n_checks >= 0.5 / 0.002
+    c = val.validate(Result(), ValidationSettings(max_distance=0.3), check_ends=False)
+    assert c.valid and c.method == "certified" and c.n_checks < v.n_checks
+    assert c.min_clearance == pytest.approx(v.min_clearance, abs=1e-9)
     one = val.validate(np.array([[0.0, 0.0, 0.0]]))
     assert one.valid and one.n_checks == 1
 

@@ -175,11 +175,7 @@ class Validator:
         return out
 
     def _corner_world(self, poses: np.ndarray) -> np.ndarray:
-        # (S, B, 4, 4), (B, 8, 3) -> (S, B, 8, 3)
-        return (
-            np.einsum("sbij,bkj->sbki", poses[:, :, :3, :3], self._corners)
-            + poses[:, :, None, :3, 3]
-        )
+        return _corner_world(poses, self._corners)
 
     def dense_samples(self, path: np.ndarray, step: float, max_checks: int = 2_000_000):
         """Path parameters u in [0, T-1] (waypoint i at u = i) such that no robot point moves
@@ -191,15 +187,7 @@ class Validator:
             u = np.zeros(1)
             return u, path.copy(), self._poses(path)
         h = CHORD_SAFETY * step
-        # Coarse grid: at least 4 intervals per segment and no joint turning more than
-        # COARSE_JOINT_STEP in one (a full turn would have a zero chord).
-        steps = np.ceil(np.abs(np.diff(path, axis=0)).max(axis=1) / COARSE_JOINT_STEP)
-        if not np.all(np.isfinite(steps)) or float(np.maximum(steps, 4).sum()) + 1 > max_checks:
-            raise ProblemError(
-                f"path needs more than max_checks={max_checks} checks: its joints move "
-                f"{float(np.abs(np.diff(path, axis=0)).sum()):.4g} rad (or m) in total"
-            )
-        m = np.maximum(4, steps).astype(np.int64)
+        m = coarse_counts(path, max_checks)
         u = np.concatenate(
             [i + np.arange(m[i]) / m[i] for i in range(T - 1)] + [np.array([T - 1.0])]
         )
@@ -207,7 +195,7 @@ class Validator:
         poses = self._poses(Q)
         W = self._corner_world(poses)
         # First pass: subdivide each coarse interval uniformly by its chord estimate.
-        d = np.linalg.norm(W[1:] - W[:-1], axis=3).max(axis=(1, 2))
+        d = _chords(W[:-1], W[1:])
         n = np.maximum(1, np.ceil(d / h).astype(np.int64))
         if int(n.sum()) + 1 > max_checks:
             raise ProblemError(
@@ -222,7 +210,7 @@ class Validator:
             u, Q, poses, W = self._merge(path, u, Q, poses, W, new_u)
         # Then bisect every interval still too long, until none is.
         for _ in range(_MAX_REFINE):
-            d = np.linalg.norm(W[1:] - W[:-1], axis=3).max(axis=(1, 2))
+            d = _chords(W[:-1], W[1:])
             bad = np.flatnonzero(d > h)
             if bad.size == 0:
                 break
@@ -367,20 +355,37 @@ class Validator:
             kin_violations, max_slip, max_ratio = _car_kinematics(P, *self._car, st)
             n_viol += len(kin_violations)
             violations += kin_violations[:1]
-        u, Q, poses = self.dense_samples(P, st.step, st.max_checks)
-        if self._car is not None:  # arcs may leave the waypoints' box: limits at every sample
-            exc = _limit_excess(Q, self.robot.lower, self.robot.upper)
+        sweep = self._certified_sweep(P, st)
+        if sweep is None:
+            u, Q, poses = self.dense_samples(P, st.step, st.max_checks)
+            Ql, ul = Q, u
+        else:  # check the dense samples only where no step was certified
+            _, spans = sweep.run()
+            u = sweep.dense_fallback(spans)
+            Q = self._interp(P, u)
+            poses = sweep.cells.poses(u) if self._solids else None
+            ul = (sweep.arc_limit_samples(self.robot.lower, self.robot.upper, st.joint_tolerance)
+                  if self._car is not None else np.zeros(0))
+            Ql = self._interp(P, ul)
+        if self._car is not None and ul.size:  # arcs may leave the waypoints' box
+            exc = _limit_excess(Ql, self.robot.lower, self.robot.upper)
             over = np.flatnonzero((exc > st.joint_tolerance).any(axis=1))
             if over.size:
                 k = int(over[0])
                 j = int(np.argmax(exc[k]))
                 n_viol += int(over.size)
                 violations.append(
-                    Violation("joint_limit", float(u[k] / denom),
-                              int(min(np.floor(u[k]), denom - 1)), (self._limit_names[j],),
-                              float(exc[k, j]), Q[k].copy())
+                    Violation("joint_limit", float(ul[k] / denom),
+                              int(min(np.floor(ul[k]), denom - 1)), (self._limit_names[j],),
+                              float(exc[k, j]), Ql[k].copy())
                 )
         clear, self_clear, first_bad, bad_checks = self._contacts(Q, u, poses, denom, T, st)
+        n_checks = int(Q.shape[0])
+        if sweep is not None:  # the certified steps' ends are true clearances of the path too
+            for s_ in sweep.states.values():
+                if s_.clear >= 0 and s_.self_clear >= 0:
+                    clear, self_clear = min(clear, s_.clear), min(self_clear, s_.self_clear)
+            n_checks = len(set(u.tolist()) | set(sweep.states))
         n_viol += len(bad_checks)
         if first_bad is not None:
             violations.append(first_bad)
@@ -399,7 +404,7 @@ class Validator:
             valid=first is None,
             min_clearance=float(clear),
             min_self_clearance=float(self_clear),
-            n_checks=int(Q.shape[0]),
+            n_checks=n_checks,
             n_violations=int(n_viol),
             first_violation=first,
             certified=bool(certified),
@@ -411,7 +416,24 @@ class Validator:
             max_slip=max_slip,
             max_curvature_ratio=max_ratio,
             goal=None if goal is None else goal.as_dict(),
+            method="dense" if sweep is None else "certified",
+            n_fallback=0 if sweep is None else int(Q.shape[0]),
         )
+
+    def _certified_sweep(self, P: np.ndarray, st: ValidationSettings):
+        """The `CertifiedSweep` of a path, or None for the dense method (asked for, a single
+        configuration, or a robot the certified method does not model)."""
+        if st.method != "certified" or P.shape[0] < 2:
+            return None
+        from ccdrake.validation.certified import CertifiedSweep, Unsupported, cert_model
+
+        model = cert_model(self)
+        if model is None:
+            return None
+        try:
+            return CertifiedSweep(self, model, P, st, arcs=self._car is not None)
+        except Unsupported:
+            return None
 
     def _contacts(self, Q, u, poses, denom: int, T: int, st: ValidationSettings):
         """Every dense sample against the original geometry (SceneGraph distances, then probe
@@ -440,7 +462,7 @@ class Validator:
                         float(-worst[3]),
                         Q[k].copy(),
                     )
-        inside = self._inside(poses)
+        inside = self._inside(poses) if Q.shape[0] and poses is not None else []
         if inside:
             bad_checks.update(h[0] for h in inside)
             s, kind, inner, owner = min(inside)
@@ -511,6 +533,138 @@ class Validator:
         R = X[:3, :3] @ target[:3, :3].T
         cos = float(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))
         return pos, float(math.acos(cos))
+
+
+
+def coarse_counts(path: np.ndarray, max_checks: int) -> np.ndarray:
+    """Intervals per segment of the dense check's coarse grid (T-1,): at least 4, and no joint
+    turning more than COARSE_JOINT_STEP in one (a full turn would have a zero chord)."""
+    steps = np.ceil(np.abs(np.diff(path, axis=0)).max(axis=1) / COARSE_JOINT_STEP)
+    if not np.all(np.isfinite(steps)) or float(np.maximum(steps, 4).sum()) + 1 > max_checks:
+        raise ProblemError(
+            f"path needs more than max_checks={max_checks} checks: its joints move "
+            f"{float(np.abs(np.diff(path, axis=0)).sum()):.4g} rad (or m) in total"
+        )
+    return np.maximum(4, steps).astype(np.int64)
+
+
+def _corner_world(poses: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """(S, B, 4, 4) body poses, (B, 8, 3) body-frame corners -> (S, B, 8, 3) world corners.
+    Elementwise products and sums only, so a sample's corners do not depend on the batch it
+    is computed in (the certified sweep recomputes dense samples on parts of a path)."""
+    R = poses[:, :, None, :3, :3]
+    c = corners[None]
+    return (R[..., 0] * c[..., 0:1] + R[..., 1] * c[..., 1:2] + R[..., 2] * c[..., 2:3]
+            + poses[:, :, None, :3, 3])
+
+
+def _chords(Wa: np.ndarray, Wb: np.ndarray) -> np.ndarray:
+    """(S,) the largest corner displacement between corner sets (S, B, 8, 3), elementwise."""
+    d = Wb - Wa
+    return np.sqrt(d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]).max(
+        axis=(1, 2))
+
+
+class DenseCells:
+    """The dense check's samples (`Validator.dense_samples`) on parts of a path, bit for bit.
+
+    The dense samples of a coarse interval depend on that interval alone (its uniform first
+    pass from its chord, then bisection of each cell), so they can be computed where needed:
+    ``samples(spans)`` returns every dense sample parameter inside the given [a, b] spans,
+    equal to the ones `dense_samples` returns there, computing poses only inside the coarse
+    intervals that meet them (in batches, as the dense check does). The certified sweep checks
+    these where it cannot certify a step.
+    """
+
+    def __init__(self, validator: Validator, path: np.ndarray, step: float,
+                 max_checks: int = 2_000_000) -> None:
+        self.v, self.path = validator, path
+        self.h = CHORD_SAFETY * step
+        self.T = path.shape[0]
+        self.m = coarse_counts(path, max_checks) if self.T > 1 else np.zeros(0, np.int64)
+        self._W: dict[float, np.ndarray] = {}
+        self._X: dict[float, np.ndarray] = {}
+
+    def _eval(self, us) -> None:
+        """Body poses and corners at the parameters not seen yet, in one batch."""
+        need = [x for x in dict.fromkeys(np.asarray(us, dtype=float).tolist()) if x not in self._W]
+        if need:
+            X = self.v._poses(self.v._interp(self.path, np.array(need)))
+            self._X.update(zip(need, X))
+            self._W.update(zip(need, self.v._corner_world(X)))
+
+    def poses(self, us: np.ndarray) -> np.ndarray:
+        """(S, B, 4, 4) body poses at the parameters (those of the samples are cached)."""
+        self._eval(us)
+        return np.stack([self._X[x] for x in np.asarray(us, dtype=float).tolist()]) if len(us) \
+            else np.zeros((0, len(self.v.sd.bodies), 4, 4))
+
+    def _corners(self, us: np.ndarray) -> np.ndarray:
+        self._eval(us)
+        return np.stack([self._W[x] for x in np.asarray(us, dtype=float).tolist()])
+
+    def _coarse(self, i: int) -> np.ndarray:
+        """Segment i's coarse parameters and the next segment's first (its end)."""
+        m = self.m
+        cu = i + np.arange(m[i]) / m[i]
+        end = (i + 1) + np.arange(m[i + 1])[:1] / m[i + 1] if i + 1 < self.T - 1 else (
+            np.array([self.T - 1.0]))
+        return np.concatenate([cu, end])
+
+    def samples(self, spans) -> np.ndarray:
+        """Sorted dense sample parameters u inside the spans [(a, b), ...] (a <= u <= b)."""
+        if self.T == 1:
+            return np.zeros(1)
+        spans = sorted((float(a), float(b)) for a, b in spans)
+        if not spans:
+            return np.zeros(0)
+        A = np.array([a for a, _ in spans])
+        B = np.array([b for _, b in spans])
+
+        def meets(lo, hi):  # (k,) intervals [lo, hi] meeting some span
+            j = np.searchsorted(A, hi, side="right") - 1  # the last span starting <= hi
+            return (j >= 0) & (B[np.maximum(j, 0)] >= lo)
+
+        # Coarse intervals meeting the spans, then their uniform first pass.
+        lo_c, hi_c = [], []
+        segs = sorted({i for a, b in spans
+                       for i in range(max(0, int(np.floor(a))),
+                                      min(self.T - 2, int(np.floor(b))) + 1)})
+        for i in segs:
+            cu = self._coarse(i)
+            lo_c.append(cu[:-1])
+            hi_c.append(cu[1:])
+        lo_c, hi_c = np.concatenate(lo_c), np.concatenate(hi_c)
+        keep = meets(lo_c, hi_c)
+        lo_c, hi_c = lo_c[keep], hi_c[keep]
+        self._eval(np.concatenate([lo_c, hi_c]))
+        d = _chords(self._corners(lo_c), self._corners(hi_c))
+        n = np.maximum(1, np.ceil(d / self.h).astype(np.int64))
+        xs, ys = [], []
+        for k in range(lo_c.size):
+            pts = np.concatenate([[lo_c[k]], lo_c[k] + (hi_c[k] - lo_c[k]) * np.arange(1, n[k])
+                                  / n[k], [hi_c[k]]])
+            xs.append(pts[:-1])
+            ys.append(pts[1:])
+        x, y = np.concatenate(xs), np.concatenate(ys)
+        keep = meets(x, y)
+        x, y = x[keep], y[keep]
+        out = [x, y]
+        # Bisect the cells as the dense check does, all at once, until no chord is too long.
+        for _ in range(_MAX_REFINE):
+            self._eval(np.concatenate([x, y]))
+            bad = _chords(self._corners(x), self._corners(y)) > self.h
+            if not bad.any():
+                break
+            x, y = x[bad], y[bad]
+            mid = 0.5 * (x + y)
+            out.append(mid)
+            x, y = np.concatenate([x, mid]), np.concatenate([mid, y])
+        else:  # pragma: no cover - as in dense_samples
+            raise ProblemError("dense sampling did not converge")
+        u = np.unique(np.concatenate(out))
+        j = np.searchsorted(A, u, side="right") - 1
+        return u[(j >= 0) & (B[np.maximum(j, 0)] >= u)]
 
 
 def _geometry_points(inspector, gid) -> tuple[np.ndarray, np.ndarray]:

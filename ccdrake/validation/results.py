@@ -11,6 +11,8 @@ import numpy as np
 from ccdrake.errors import SettingsError
 from ccdrake.settings import check_fields
 
+METHODS = ("certified", "dense")
+
 
 @dataclass(frozen=True)
 class ValidationSettings:
@@ -35,6 +37,15 @@ class ValidationSettings:
     curvature_tolerance : nonholonomic car: largest curvature excess of a step,
         ``2 R |sin(dtheta / 2)| - |l|``, m; 1e-4 m on a 5 cm step allows a radius 0.2 % below
         R (default 1e-4).
+    method : "certified" (default) or "dense". Both accept and reject the same paths: "dense"
+        checks every sample placed so that no robot point moves more than ``step`` between
+        checks; "certified" skips ahead where a state's clearance bounds the motion to the next
+        check and checks those same dense samples only where no step can be certified
+        (`ccdrake.validation.certified`).
+    certify_max_distance : certified method: distance query range of its checks, m; a pair
+        not reported counts as half this far (default 0.1).
+    certify_clearance : certified method: the clearance a certified step keeps all along, m
+        (default 1e-4).
     """
 
     step: float = 0.002
@@ -47,10 +58,17 @@ class ValidationSettings:
     goal_orientation_tolerance: float = 0.02
     slip_tolerance: float = 1e-4
     curvature_tolerance: float = 1e-4
+    method: str = "certified"
+    certify_max_distance: float = 0.1
+    certify_clearance: float = 1e-4
 
     def __post_init__(self) -> None:
         check_fields(self)  # types (ccdrake.settings); ranges below
-        for name in ("step", "max_distance"):
+        if self.method not in METHODS:
+            raise SettingsError(
+                f"ValidationSettings.method must be one of {list(METHODS)}; got {self.method!r}"
+            )
+        for name in ("step", "max_distance", "certify_max_distance", "certify_clearance"):
             v = getattr(self, name)
             if not v > 0:
                 raise SettingsError(
@@ -172,7 +190,9 @@ class Validation:
     n_violations : checks with a collision plus waypoints beyond a limit (a missed end is in
         ``ends``, not counted here).
     first_violation : the earliest `Violation` along the path, or None.
-    certified : every sampled clearance exceeds step / 2 (continuous freedom, see module doc).
+    certified : the continuous path is proven free, not only its samples: every sampled
+        clearance exceeds step / 2 (dense method; certified method: every dense sample it
+        checked, the rest lies in certified steps) (see the package docstring).
     elapsed : wall time, s.
     ends : the `EndCheck` (start and goal reached), or None when ``check_ends=False``.
     max_slip : nonholonomic car: largest |slip| of a step, m (None for other robots).
@@ -180,6 +200,10 @@ class Validation:
         1 mm or more (<= 1 when no arc is tighter than the turning radius; a shorter step, as at
         a cusp, has no meaningful curvature and is judged by its excess in metres alone; None
         for other robots).
+    method : "dense" or "certified" (`ValidationSettings.method`; "dense" also when the
+        certified method does not model the robot).
+    n_fallback : certified method: dense samples checked where no step could be certified
+        (included in n_checks); 0 for the dense method.
     """
 
     valid: bool
@@ -197,14 +221,18 @@ class Validation:
     max_slip: float | None = None
     max_curvature_ratio: float | None = None
     goal: dict | None = None  # goal region check of the end (`Validator.goal_end_check`)
+    method: str = "dense"
+    n_fallback: int = 0
 
     def summary(self) -> str:
         head = "VALID" if self.valid else "INVALID"
         scope = "" if self.ends is not None else " (ends not checked: collisions and limits only)"
+        how = (f"step {self.step * 1e3:.3g} mm" if self.method == "dense" else
+               f"certified steps, {self.n_fallback} at the {self.step * 1e3:.3g} mm samples")
         lines = [
             (
                 f"{head}: {self.n_waypoints} waypoints, {self.n_checks} checks "
-                f"(step {self.step * 1e3:.3g} mm), {self.elapsed:.3f} s{scope}"
+                f"({how}), {self.elapsed:.3f} s{scope}"
             ),
             f"  min clearance {_fmt_clear(self.min_clearance, self.max_distance)}, "
             f"min self clearance {_fmt_clear(self.min_self_clearance, self.max_distance)}"
