@@ -39,6 +39,7 @@ SETS = {
         *[f"load:dish-rack:{s}" for s in (0,)],
         "load:franka_slot", "load:franka_wedge",
     ],
+    "slow": ["load:maze:0", "load:dish-rack:0", "load:dish-rack:1"],
 }
 
 
@@ -88,6 +89,7 @@ def save_paths(out: str | Path, records: list[dict]) -> None:
 
 
 def load_paths(file: str | Path) -> list[dict]:
+    """The records of a file written by `save_paths` or `build_testdata` (each with its path)."""
     z = np.load(file)
     index = json.loads(str(z["index"]))
     flat, out, k = z["paths"], [], 0
@@ -120,6 +122,119 @@ def plan_set(specs: list[str], time_limit: float) -> list[dict]:
     return records
 
 
+# ---------------------------------------------------------------------------- test data
+def _reference(V, P) -> dict:
+    """The dense check's outcome on a path: the reference the certified one must match."""
+    from ccdrake.validation import ValidationSettings
+
+    d = V.validate(P, ValidationSettings(method="dense"))
+    return {"valid": bool(d.valid), "min_clearance": float(d.min_clearance),
+            "min_self_clearance": float(d.min_self_clearance), "dense_checks": int(d.n_checks)}
+
+
+def _graze(V, X, Y, label: str, log) -> list[tuple[str, np.ndarray]]:
+    """Paths on both sides of the dense check's boundary along X + lam (Y - X): X valid, Y not.
+    The boundary is bracketed with the certified check (fast), then confirmed and tightened
+    with the dense one; a disagreement between the two is itself recorded (it would be a bug).
+    The two paths returned sit about 1e-7 m of clearance on each side of the boundary."""
+    from ccdrake.validation import ValidationSettings
+
+    dense, cert = ValidationSettings(method="dense"), ValidationSettings()
+
+    def path(lam):
+        return X + lam * (Y - X)
+
+    lo, hi = 0.0, 1.0
+    for _ in range(18):
+        m = 0.5 * (lo + hi)
+        if V.validate(path(m), cert).valid:
+            lo = m
+        else:
+            hi = m
+    out = []
+    dl, dh = V.validate(path(lo), dense), V.validate(path(hi), dense)
+    if not (dl.valid and not dh.valid):
+        log(f"  {label}: dense disagrees with certified at the bracket ({dl.valid}, {dh.valid})")
+        out += [(f"{label}_disagree_lo", path(lo)), (f"{label}_disagree_hi", path(hi))]
+        return out
+    for _ in range(30):  # dense bisection down to the boundary
+        m = 0.5 * (lo + hi)
+        if m in (lo, hi):
+            break
+        if V.validate(path(m), dense).valid:
+            lo = m
+        else:
+            hi = m
+    # Step back from the boundary by about 1e-7 m of clearance on each side.
+    c_lo = V.validate(path(lo), dense).min_clearance
+    d_far = V.validate(path(max(0.0, lo - 1e-3)), dense).min_clearance
+    slope = (c_lo - d_far) / 1e-3 if d_far != c_lo else -1.0
+    delta = min(1e-7 / abs(slope), 1e-3) if slope else 1e-9
+    a, b = max(0.0, lo - delta), min(1.0, hi + delta)
+    if V.validate(path(a), dense).valid and not V.validate(path(b), dense).valid:
+        out += [(f"{label}_pass", path(a)), (f"{label}_fail", path(b))]
+    else:
+        out += [(f"{label}_pass", path(lo)), (f"{label}_fail", path(hi))]
+    return out
+
+
+def perturbed(V, X: np.ndarray, seed: int, log) -> list[tuple[str, np.ndarray]]:
+    """The perturbed paths of a planned path X (see the module docstring)."""
+    from ccdrake.validation import ValidationSettings
+
+    T = X.shape[0]
+    rng = np.random.default_rng(seed)
+    line = np.linspace(X[0], X[-1], T)
+    out = [("line", line)]
+    if T > 3:
+        out.append(("every_other", np.vstack([X[::2], X[-1:]]) if (T - 1) % 2 else X[::2]))
+    if not V.validate(X, ValidationSettings(method="dense")).valid:
+        return out
+    if not V.validate(line, ValidationSettings(method="dense")).valid:
+        out += _graze(V, X, line, "graze_line", log)
+    # A smooth random push (zero at the ends), scaled until it collides.
+    t = np.linspace(0.0, 1.0, T)[:, None]
+    bump = np.sin(np.pi * t) * rng.normal(size=(1, X.shape[1]))
+    bump += np.sin(2 * np.pi * t) * rng.normal(size=(1, X.shape[1])) * 0.5
+    for scale in (0.05, 0.2, 0.5, 1.0, 2.0):
+        Y = X + scale * bump
+        if not V.validate(Y, ValidationSettings(method="dense")).valid:
+            out += _graze(V, X, Y, "graze_push", log)
+            break
+    return out
+
+
+def build_testdata(planned: list[str], out: str, select: list[str] | None, log) -> None:
+    """tests/data/validator_paths.npz: planned paths (``select``: their specs, default all),
+    their perturbations, and the dense references; MotionBenchMaker scenes embedded."""
+    from ccdrake.scenes.yaml_io import scene_to_dict
+    from ccdrake.validation import validator_for
+
+    recs = [r for f in planned for r in load_paths(f)]
+    if select:
+        recs = [r for r in recs if r["spec"] in select]
+    rows, scenes = [], {}
+    for k, rec in enumerate(recs):
+        spec = rec["spec"]
+        scene = scene_of(spec)
+        if spec.startswith("mbm:"):
+            scenes[spec] = scene_to_dict(scene)
+            scene = scene_of(spec, scenes)  # the round-tripped scene the tests will build
+        V = validator_for(scene)
+        X = np.asarray(rec["path"], dtype=float)
+        t = time.perf_counter()
+        paths = [("planned", X)] + perturbed(V, X, k, log)
+        for kind, P in paths:
+            rows.append({"spec": spec, "kind": kind, "path": P} | _reference(V, P))
+        log(f"{spec}: {len(paths)} paths, {time.perf_counter() - t:.1f} s")
+    flat = np.concatenate([r["path"].reshape(-1) for r in rows])
+    index = [{k: v for k, v in r.items() if k != "path"} | {"shape": list(r["path"].shape)}
+             for r in rows]
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(out, paths=flat, index=np.array(json.dumps(index)),
+                        scenes=np.array(json.dumps(scenes)))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -127,7 +242,15 @@ def main(argv=None) -> int:
     p.add_argument("--set", required=True, help="mbm60 or " + ", ".join(SETS))
     p.add_argument("--out", required=True)
     p.add_argument("--time-limit", type=float, default=30.0)
+    p = sub.add_parser("testdata")
+    p.add_argument("--planned", action="append", required=True)
+    p.add_argument("--select", action="append", default=None, help="only these specs")
+    p.add_argument("--out", default=str(ROOT / "tests" / "data" / "validator_paths.npz"))
     args = ap.parse_args(argv)
+    if args.cmd == "testdata":
+        build_testdata(args.planned, args.out, args.select,
+                       lambda m: print(m, file=sys.stderr, flush=True))
+        return 0
     if args.cmd == "plan":
         records = plan_set(specs_of(args.set), args.time_limit)
         save_paths(args.out, records)

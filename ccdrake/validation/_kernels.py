@@ -320,10 +320,11 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     Entries: G groups (their pairs not reported: at least ``far``), Np self-collision group
     pairs (relative motion: the sum of both sides' motion by the coordinates that move one and
     not the other, ``pair_combo`` (Np, 2): index into the (group, mask) combinations, -1 for no
-    motion), then one per reported obstacle pair closer than ``far`` (directional; not for
-    arcs, where such pairs lower their group's budget). Returns budgets beta (E,), rates (E, T-1),
+    motion), then one per reported obstacle pair (directional; not for arcs, where such pairs
+    lower their group's budget). Returns budgets beta (E,), rates (E, T-1),
     second-order matrices Hin, Hout (E, n, n), the keys (robot geometry, obstacle geometry) of
-    the directional entries, cumulative group rates (G, T) and the window [s_lo, s_hi].
+    the directional entries and their normals, cumulative group rates (G, T) and the window
+    [s_lo, s_hi].
     """
     G, n = anc.shape
     Np = pairs.shape[0]
@@ -353,12 +354,11 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
             for i in range(Np):
                 if pairs[i, 0] == ia and pairs[i, 1] == ib:
                     cself[i] = min(cself[i], sep[k])
-        elif sep[k] < far:
-            if arcs:
-                g = geo_group[ga[k]]
-                beta_g[g] = min(beta_g[g], sep[k])
-            else:
-                nkey += 1
+        elif arcs:
+            g = geo_group[ga[k]]
+            beta_g[g] = min(beta_g[g], sep[k])
+        else:
+            nkey += 1
     E = G + Np + nkey
     beta = np.empty(E)
     rate = np.zeros((E, T1))
@@ -366,6 +366,7 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     Hout = np.zeros((E, n, n))
     key_geo = np.empty(nkey, np.int64)
     key_ob = np.empty(nkey, np.int64)
+    key_n = np.empty((nkey, 3))
     for g in range(G):
         beta[g] = beta_g[g] - keep
     for i in range(Np):
@@ -431,11 +432,12 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
                     Hout[G + i] += Hcombo_glob[c]
         e = G + Np
         for k in range(K):
-            if gb[k] >= 0 or not sep[k] < far:
+            if gb[k] >= 0:
                 continue
             g = geo_group[ga[k]]
             key_geo[e - G - Np] = ga[k]
             key_ob[e - G - Np] = ob_idx[k]
+            key_n[e - G - Np] = normals[k]
             beta[e] = sep[k] - keep
             for s in range(T1):
                 rate[e, s] = lever[g, s]
@@ -451,7 +453,7 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     for g in range(G):
         for s in range(T1):
             cum[g, s + 1] = cum[g, s] + rate[g, s]
-    return beta, rate, Hin, Hout, key_geo, key_ob, cum, s_lo, s_hi
+    return beta, rate, Hin, Hout, key_geo, key_ob, key_n, cum, s_lo, s_hi
 
 
 @njit(cache=True)

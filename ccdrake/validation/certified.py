@@ -74,6 +74,9 @@ FALLBACK_STEPS = 3.0  # an uncertified span moving at most this many dense steps
 PROBE_STEPS = 32.0  # ... and one between two states in collision, unless it moves more
 WINDOW = 1  # segments each side of a checked state with exact first-order rates and local radii
 SPLIT_MARGIN = 0.05  # a split point stays this fraction of the span away from its ends
+REFINE_ABS, REFINE_REL = 1e-3, 0.2  # valleys this close to the least clearance are searched
+REFINE_EVALS = 6  # queries per valley search
+REFINE_BUDGET = 12  # ... and per path
 
 
 class Unsupported(Exception):
@@ -328,6 +331,7 @@ class _State:
     Hout: np.ndarray
     key_geo: np.ndarray  # (K,) robot geometry of each directional entry
     key_ob: np.ndarray  # (K,) obstacle geometry
+    key_n: np.ndarray  # (K, 3) the pair's normal (towards the robot)
     cum_group: np.ndarray  # (G, T) cumulative group rates (span sizes)
     s_lo: int
     s_hi: int
@@ -478,9 +482,9 @@ class CertifiedSweep:
             M.pair_combo, M.Hcombo_glob, M.ob_kind, M.ob_X, M.ob_par,
             M.ob_vs, M.ob_ve, M.ob_verts, self.D, self.w, self.Wc, self.arcs, self.rates_arc,
             self.far, self.keep, WINDOW)
-        beta, rate, Hin, Hout, key_geo, key_ob, cum, s_lo, s_hi = out
+        beta, rate, Hin, Hout, key_geo, key_ob, key_n, cum, s_lo, s_hi = out
         s = _State(u, float(clear), float(self_clear), ok, beta, rate, Hin, Hout, key_geo,
-                   key_ob, cum, int(s_lo), int(s_hi))
+                   key_ob, key_n, cum, int(s_lo), int(s_hi))
         self.states[u] = s
         return s
 
@@ -505,20 +509,37 @@ class CertifiedSweep:
         return float(np.abs(cum(b) - cum(s.u)).max())
 
     # ------------------------------------------------------------------ the walk
-    def run(self) -> tuple[list, list]:
-        """Certify the path span by span; returns (certified spans, spans left to the dense
-        samples)."""
+    def run(self):
+        """Certify the path span by span, check the dense samples of the spans left over, and
+        search the valleys of the clearance between checked states (`_refine_minima`).
+        Returns the dense samples checked (sorted u) and their outcome as
+        `Validator._contacts` gives it: (clear, self_clear, first violation, number of
+        violating samples)."""
+        T = self.T
+        self.certified: list = []
+        self.fallback: list = []
+        self._dense_u: list = []
+        self._dense_out = [self.st.max_distance, self.st.max_distance, None, 0]
+        self._extra: list = []  # (u, clear, self_clear) of the valley searches
+        stack = [(self.check(0.0).u, self.check(float(T - 1)).u)]
+        self._check_dense(self._walk(stack))
+        self._refine_minima()
+        u = np.unique(np.concatenate(self._dense_u)) if self._dense_u else np.zeros(0)
+        return u, *self._dense_out
+
+    def _walk(self, stack: list) -> list:
+        """Split spans until each is certified or small enough for the dense samples; returns
+        the spans left to the dense samples."""
         st, M = self.st, self.M
         G, Np = len(M.groups), len(M.pairs)
-        certified, fallback = [], []
-        stack = [(self.check(0.0).u, self.check(float(self.T - 1)).u)]
+        fallback = []
         while stack:
             a, b = stack.pop()
             sa, sb = self.states[a], self.states[b]
             ok, lo, hi = K.cover(G, Np, self._reach(sa, b), self._reach(sb, a), sa.key_geo,
                                  sa.key_ob, sb.key_geo, sb.key_ob, M.geo_group)
             if ok:
-                certified.append((a, b))
+                self.certified.append((a, b))
                 continue
             size = self._size(sa, b)
             if size <= FALLBACK_STEPS * st.step or (
@@ -537,11 +558,92 @@ class CertifiedSweep:
             self.check(m)
             stack.append((m, b))
             stack.append((a, m))
-        return certified, fallback
+        self.fallback += fallback
+        return fallback
 
-    def dense_fallback(self, spans) -> np.ndarray:
-        """Every dense sample parameter inside the given spans, sorted and unique."""
-        return self.cells.samples(spans)
+    def _check_dense(self, spans: list) -> None:
+        """Check the dense samples of spans (those not checked yet), as the dense method does."""
+        if not spans:
+            return
+        V, st = self.V, self.st
+        u = self.cells.samples(spans)
+        if self._dense_u:
+            u = np.setdiff1d(u, np.concatenate(self._dense_u))
+        if not u.size:
+            return
+        Q = V._interp(self.P, u)
+        poses = self.cells.poses(u) if V._solids else None
+        denom = max(self.T - 1, 1)
+        clear, self_clear, first, bad = V._contacts(Q, u, poses, denom, self.T, st)
+        out = self._dense_out
+        out[0], out[1] = min(out[0], clear), min(out[1], self_clear)
+        if first is not None and (out[2] is None or first.path_fraction < out[2].path_fraction):
+            out[2] = first
+        out[3] += len(bad)
+        self._dense_u.append(u)
+
+    def min_clearances(self) -> tuple[float, float]:
+        """Least robot-obstacle and self clearances over the dense samples checked, the states
+        that end certified spans and the valley searches (true clearances of the path, capped
+        at max_distance)."""
+        c, sc = self._dense_out[0], self._dense_out[1]
+        for s in self.states.values():
+            if s.ok:
+                c, sc = min(c, s.clear), min(sc, s.self_clear)
+        for _, x, y in self._extra:
+            c, sc = min(c, x), min(sc, y)
+        return c, sc
+
+    def _refine_minima(self) -> None:
+        """Between checked states the clearance may dip below both (a certified step only
+        keeps it above ``certify_clearance``). Around each valley of the checked states'
+        clearances (robot-obstacle and self) within ``max(REFINE_ABS, REFINE_REL * least)`` of
+        the least found, the clearance is minimised along the certified spans next to it
+        (bounded Brent search, a few queries; deepest valleys first, at most `REFINE_BUDGET`
+        queries in all) so that the reported minimum is the path's."""
+        from scipy.optimize import minimize_scalar
+
+        st, V = self.st, self.V
+        spans = sorted(self.certified)
+        if not spans:
+            return
+        nxt = {a: b for a, b in spans}
+        prv = {b: a for a, b in spans}
+        us = sorted(u for u in self.states if self.states[u].ok and (u in nxt or u in prv))
+        for kind in (0, 1):
+            vals = {u: (self.states[u].clear, self.states[u].self_clear)[kind] for u in us}
+            valleys = []
+            for u in us:
+                v = vals[u]
+                lo, hi = prv.get(u, u), nxt.get(u, u)
+                if v < st.max_distance and vals.get(lo, np.inf) >= v <= vals.get(hi, np.inf):
+                    valleys.append((v, u, lo, hi))
+            budget = REFINE_BUDGET
+            for v, u, lo, hi in sorted(valleys):
+                least = self.min_clearances()[kind]
+                if v > least + max(REFINE_ABS, REFINE_REL * least) or budget <= 0:
+                    break
+                rate = max(self._size(self.states[u], lo), self._size(self.states[u], hi),
+                           1e-12) / max(hi - lo, 1e-12)
+                xatol = 0.5 * st.step / rate  # in u: about half a dense step of motion
+                n_eval = [0]
+
+                def f(x, kind=kind, n_eval=n_eval):
+                    n_eval[0] += 1
+                    q = V._interp(self.P, np.array([x]))[0]
+                    c = sc = st.max_distance
+                    for is_self, _, _, d in V._pairs(q, st.max_distance):
+                        if is_self:
+                            sc = min(sc, d)
+                        else:
+                            c = min(c, d)
+                    self._extra.append((float(x), max(c, 0.0), max(sc, 0.0)))
+                    return (c, sc)[kind]
+
+                if hi - lo > 2 * xatol:
+                    minimize_scalar(f, bounds=(lo, hi), method="bounded",
+                                    options={"xatol": xatol, "maxiter": min(REFINE_EVALS, budget)})
+                budget -= n_eval[0]
 
     def arc_limit_samples(self, lower: np.ndarray, upper: np.ndarray, tol: float) -> np.ndarray:
         """Dense sample parameters where the car's joint limits must be checked: along arcs the

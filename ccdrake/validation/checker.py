@@ -359,11 +359,9 @@ class Validator:
         if sweep is None:
             u, Q, poses = self.dense_samples(P, st.step, st.max_checks)
             Ql, ul = Q, u
-        else:  # check the dense samples only where no step was certified
-            _, spans = sweep.run()
-            u = sweep.dense_fallback(spans)
+        else:  # the dense samples only where no step was certified
+            u, *dense_out = sweep.run()
             Q = self._interp(P, u)
-            poses = sweep.cells.poses(u) if self._solids else None
             ul = (sweep.arc_limit_samples(self.robot.lower, self.robot.upper, st.joint_tolerance)
                   if self._car is not None else np.zeros(0))
             Ql = self._interp(P, ul)
@@ -379,14 +377,14 @@ class Validator:
                               int(min(np.floor(ul[k]), denom - 1)), (self._limit_names[j],),
                               float(exc[k, j]), Ql[k].copy())
                 )
-        clear, self_clear, first_bad, bad_checks = self._contacts(Q, u, poses, denom, T, st)
-        n_checks = int(Q.shape[0])
-        if sweep is not None:  # the certified steps' ends are true clearances of the path too
-            for s_ in sweep.states.values():
-                if s_.clear >= 0 and s_.self_clear >= 0:
-                    clear, self_clear = min(clear, s_.clear), min(self_clear, s_.self_clear)
-            n_checks = len(set(u.tolist()) | set(sweep.states))
-        n_viol += len(bad_checks)
+        if sweep is None:
+            clear, self_clear, first_bad, bad_checks = self._contacts(Q, u, poses, denom, T, st)
+            n_checks, n_bad = int(Q.shape[0]), len(bad_checks)
+        else:  # the certified steps' ends are true clearances of the path too
+            _, _, first_bad, n_bad = dense_out
+            clear, self_clear = sweep.min_clearances()
+            n_checks = len(set(u.tolist()) | set(sweep.states)) + len(sweep._extra)
+        n_viol += n_bad
         if first_bad is not None:
             violations.append(first_bad)
         first = min(violations, key=lambda v: v.path_fraction) if violations else None
