@@ -7,7 +7,6 @@ perturbations of them in tests/data/validator_paths.npz, built by
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
@@ -75,6 +74,16 @@ def test_dense_cells_reproduce_the_dense_samples_bit_for_bit():
     np.testing.assert_array_equal(DenseCells(Vc, Pc, 0.002).samples([(0.0, 8.0)]), uc)
 
 
+def _sphere_points(n, rng=np.random.default_rng(5)):
+    v = rng.normal(size=(n, 3))
+    return 0.25 * v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+def _rim_points(n, rng=np.random.default_rng(6)):
+    a = rng.uniform(0, 2 * np.pi, n)
+    return np.c_[0.1 * np.cos(a), 0.1 * np.sin(a), rng.uniform(-0.3, 0.3, n)]
+
+
 def test_support_functions_bound_every_shape_point():
     rng = np.random.default_rng(1)
     R, _ = np.linalg.qr(rng.normal(size=(3, 3)))
@@ -83,13 +92,8 @@ def test_support_functions_bound_every_shape_point():
     shapes = {
         K.BOX: (np.array([0.1, 0.2, 0.3]),
                 lambda n: np.sign(rng.uniform(-1, 1, (n, 3))) * [0.1, 0.2, 0.3]),  # corners
-        K.SPHERE: (np.array([0.25, 0, 0]),
-                   lambda n: (lambda v: 0.25 * v / np.linalg.norm(v, axis=1, keepdims=True))(
-                       rng.normal(size=(n, 3)))),
-        K.CYLINDER: (np.array([0.1, 0.3, 0]),
-                     lambda n: (lambda a: np.c_[0.1 * np.cos(a), 0.1 * np.sin(a),
-                                                rng.uniform(-0.3, 0.3, n)])(
-                         rng.uniform(0, 2 * np.pi, n))),
+        K.SPHERE: (np.array([0.25, 0, 0]), _sphere_points),
+        K.CYLINDER: (np.array([0.1, 0.3, 0]), _rim_points),
     }
     verts = np.zeros((0, 3))
     for kind, (par, sample) in shapes.items():
