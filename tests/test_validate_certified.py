@@ -74,12 +74,13 @@ def test_dense_cells_reproduce_the_dense_samples_bit_for_bit():
     np.testing.assert_array_equal(DenseCells(Vc, Pc, 0.002).samples([(0.0, 8.0)]), uc)
 
 
-def _sphere_points(n, rng=np.random.default_rng(5)):
-    v = rng.normal(size=(n, 3))
+def _sphere_points(n):
+    v = np.random.default_rng(5).normal(size=(n, 3))
     return 0.25 * v / np.linalg.norm(v, axis=1, keepdims=True)
 
 
-def _rim_points(n, rng=np.random.default_rng(6)):
+def _rim_points(n):
+    rng = np.random.default_rng(6)
     a = rng.uniform(0, 2 * np.pi, n)
     return np.c_[0.1 * np.cos(a), 0.1 * np.sin(a), rng.uniform(-0.3, 0.3, n)]
 
