@@ -1,9 +1,17 @@
-"""Independent, dense validation of a path against the scene's ORIGINAL geometry.
+"""Independent validation of a path against the scene's ORIGINAL geometry.
 
 A path counts as a success only when this check passes (docs/architecture.md).
 It shares no distance code with the planner: every distance comes from Drake's SceneGraph
 (``ComputeSignedDistancePairwiseClosestPoints``) over the scene's own shapes, never from
 ``ccdrake.geometry`` or ``ccdrake.collision``.
+
+Two methods, one verdict (`ValidationSettings.method`): "dense" checks every sample below; the
+default "certified" (`ccdrake.validation.certified`) proves whole stretches free from the
+clearance of a checked state and the robot's motion bounds, and checks exactly the same dense
+samples (`checker.DenseCells`) where it cannot, so it accepts and rejects the same paths at a
+fraction of the checks. Modules: `results` (settings and outcomes), `paths` (input, linear and
+arc interpolation, the car's kinematics), `checker` (the `Validator`, the dense samples, the
+ends), `certified` and `_kernels` (the certified sweep).
 
 What is checked
 ---------------
