@@ -121,9 +121,8 @@ def test_verified_separation_is_a_lower_bound_and_tight_along_drakes_normal():
     for q in _random_path(rng, V.robot, T=12, spread=0.4):
         sd.plant.SetPositions(sd.plant_context, q)
         X = M.poses(q)
-        _, o, Pw, _ = K.state_kinematics(X, M.frame_body, M.X_BF, M.axis, M.rev, M.pts, M.pt_body,
-                                         M.rpts, M.rpt_body, M.rpt_group, M.anc, len(M.groups))
-        a = np.array([(X[M.frame_body[j]] @ M.X_BF[j])[:3, :3] @ M.axis[j] for j in range(7)])
+        a, o, _, _ = K.state_kinematics(X, M.frame_body, M.X_BF, M.axis, M.rev, M.pts, M.pt_body,
+                                        M.rpts, M.rpt_body, M.rpt_group, M.anc, len(M.groups))
         for p in sd.query_object().ComputeSignedDistancePairwiseClosestPoints(0.2):
             if not (V._is_robot[p.id_A] ^ V._is_robot[p.id_B]) or p.distance <= 1e-6:
                 continue
@@ -132,7 +131,7 @@ def test_verified_separation_is_a_lower_bound_and_tight_along_drakes_normal():
             for normal, tight in [(n, True)] + [(v / np.linalg.norm(v), False)
                                                  for v in rng.normal(size=(3, 3))]:
                 sep, _ = K.pair_certificates(
-                    Pw, a, o, M.rev, M.anc, M.geo_start, M.geo_end, M.geo_group,
+                    X, M.pts, M.pt_body, a, o, M.rev, M.anc, M.geo_start, M.geo_end, M.geo_group,
                     np.array([M.geo_of[ga]]), np.array([-1]), normal[None].copy(),
                     np.array([M.obs_of[ob]]), M.ob_kind, M.ob_X, M.ob_par, M.ob_vs, M.ob_ve,
                     M.ob_verts, np.zeros((1, 7)))
@@ -143,13 +142,9 @@ def test_verified_separation_is_a_lower_bound_and_tight_along_drakes_normal():
     assert n_pairs > 10
 
 
-def _vertex_paths(V, M, P, u0, u1, n=400):
-    """World positions (n, points, 3) of the model's shape points along the path."""
-    us = np.linspace(u0, u1, n)
-    Q = V._interp(P, us)
-    return np.stack([K.state_kinematics(M.poses(q), M.frame_body, M.X_BF, M.axis, M.rev, M.pts,
-                                        M.pt_body, M.rpts, M.rpt_body, M.rpt_group, M.anc,
-                                        len(M.groups))[2] for q in Q])
+def _shape_points(M, X):
+    """World positions of the model's shape points (hull vertices, box corners) at poses X."""
+    return np.einsum("pij,pj->pi", X[M.pt_body, :3, :3], M.pts) + X[M.pt_body, :3, 3]
 
 
 @pytest.mark.parametrize("seed", range(3))
@@ -173,9 +168,7 @@ def test_motion_bounds_hold_along_the_path(seed):
             us = np.linspace(s.u, limit, 300)
             Q = V._interp(P, us)
             X = np.stack([M.poses(q) for q in Q])
-            W = np.stack([K.state_kinematics(x, M.frame_body, M.X_BF, M.axis, M.rev, M.pts,
-                                             M.pt_body, M.rpts, M.rpt_body, M.rpt_group, M.anc,
-                                             G)[2] for x in X])
+            W = np.stack([_shape_points(M, x) for x in X])
             for e in range(len(beta)):
                 inside = (us - s.u) * np.sign(limit - s.u) <= abs(reach[e] - s.u)
                 We, Xe = W[inside], X[inside]

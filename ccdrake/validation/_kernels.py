@@ -20,8 +20,9 @@ def state_kinematics(X, frame_body, X_BF, axis, rev, pts, pt_body, rpts, rpt_bod
                      anc, G):
     """At body poses X (B, 4, 4): the coordinates' world axes a (n, 3) and axis points o (n, 3)
     (coordinate j's axis is ``axis[j]`` in the frame ``X_BF[j]`` fixed on body
-    ``frame_body[j]``), the robot's shape points in world Pw (P, 3), and per group the largest
-    distance of its bounding points ``rpts`` from each revolute axis, r (G, n) (joint levers)."""
+    ``frame_body[j]``), the bounding points ``rpts`` (each geometry's box corners) in world
+    Rw, and per group their largest distance from each revolute axis, r (G, n) (joint
+    levers). ``pts`` and ``pt_body`` are unused here (the shape points are placed per pair)."""
     n = rev.shape[0]
     a = np.empty((n, 3))
     o = np.empty((n, 3))
@@ -30,7 +31,6 @@ def state_kinematics(X, frame_body, X_BF, axis, rev, pts, pt_body, rpts, rpt_bod
         for i in range(3):
             a[j, i] = F[i, 0] * axis[j, 0] + F[i, 1] * axis[j, 1] + F[i, 2] * axis[j, 2]
             o[j, i] = F[i, 3]
-    Pw = _placed(X, pts, pt_body)
     Rw = _placed(X, rpts, rpt_body)
     r = np.zeros((G, n))
     for p in range(Rw.shape[0]):
@@ -42,7 +42,7 @@ def state_kinematics(X, frame_body, X_BF, axis, rev, pts, pt_body, rpts, rpt_bod
                 cy = a[j, 2] * dx - a[j, 0] * dz
                 cz = a[j, 0] * dy - a[j, 1] * dx
                 r[g, j] = max(r[g, j], math.sqrt(cx * cx + cy * cy + cz * cz))
-    return a, o, Pw, r
+    return a, o, Rw, r
 
 
 @njit(cache=True)
@@ -124,8 +124,8 @@ def support(kind, X, par, vs, ve, verts, n):
 
 
 @njit(cache=True)
-def pair_certificates(Pw, a, o, rev, anc, geo_start, geo_end, geo_group, ga, gb, normals,
-                      ob_idx, ob_kind, ob_X, ob_par, ob_vs, ob_ve, ob_verts, D):
+def pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end, geo_group, ga, gb,
+                      normals, ob_idx, ob_kind, ob_X, ob_par, ob_vs, ob_ve, ob_verts, D):
     """For reported pairs k (robot geometry ga[k] against robot geometry gb[k] >= 0, or against
     obstacle geometry ob_idx[k] when gb[k] < 0), with unit normals[k] pointing from the other
     geometry to ga[k]:
@@ -134,19 +134,35 @@ def pair_certificates(Pw, a, o, rev, anc, geo_start, geo_end, geo_group, ga, gb,
         the normal (the separation of the two sets along n; exact when n is the optimal one);
     rate (K, S): for obstacle pairs, the largest normal speed ``max_{x in A} |n . v(x)|`` of
         A's points for the joint directions D (S, n) (zero rows for robot pairs).
+    The robot's shape points ``pts`` (body frames) are placed at the body poses X.
     """
     K, S = ga.shape[0], D.shape[0]
     sep = np.empty(K)
     rate = np.zeros((K, S))
+    nmax = 0
+    for g in range(geo_start.shape[0]):
+        nmax = max(nmax, geo_end[g] - geo_start[g])
+    Pw = np.empty((nmax, 3))
     for k in range(K):
         nx, ny, nz = normals[k, 0], normals[k, 1], normals[k, 2]
         lo = np.inf
-        for p in range(geo_start[ga[k]], geo_end[ga[k]]):
-            lo = min(lo, Pw[p, 0] * nx + Pw[p, 1] * ny + Pw[p, 2] * nz)
+        g0 = ga[k]
+        m = geo_end[g0] - geo_start[g0]
+        for i in range(m):
+            p = geo_start[g0] + i
+            Xb = X[pt_body[p]]
+            for c in range(3):
+                Pw[i, c] = Xb[c, 0] * pts[p, 0] + Xb[c, 1] * pts[p, 1] + Xb[c, 2] * pts[p, 2] + Xb[c, 3]
+            lo = min(lo, Pw[i, 0] * nx + Pw[i, 1] * ny + Pw[i, 2] * nz)
         if gb[k] >= 0:
             hi = -np.inf
             for p in range(geo_start[gb[k]], geo_end[gb[k]]):
-                hi = max(hi, Pw[p, 0] * nx + Pw[p, 1] * ny + Pw[p, 2] * nz)
+                Xb = X[pt_body[p]]
+                v = 0.0
+                for c in range(3):
+                    v += (Xb[c, 0] * pts[p, 0] + Xb[c, 1] * pts[p, 1] + Xb[c, 2] * pts[p, 2]
+                          + Xb[c, 3]) * normals[k, c]
+                hi = max(hi, v)
             sep[k] = lo - hi
             continue
         i = ob_idx[k]
@@ -161,8 +177,8 @@ def pair_certificates(Pw, a, o, rev, anc, geo_start, geo_end, geo_group, ga, gb,
             mz = nx * om[1] - ny * om[0]
             c = nx * v0[0] + ny * v0[1] + nz * v0[2]
             best = 0.0
-            for p in range(geo_start[ga[k]], geo_end[ga[k]]):
-                best = max(best, abs(Pw[p, 0] * mx + Pw[p, 1] * my + Pw[p, 2] * mz + c))
+            for i in range(m):
+                best = max(best, abs(Pw[i, 0] * mx + Pw[i, 1] * my + Pw[i, 2] * mz + c))
             rate[k, s] = best
     return sep, rate
 
@@ -311,7 +327,7 @@ def _quad(H, x):
 def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
                 frame_body, X_BF, axis, rev, order, down, anc, Rglob, H_glob,
                 pts, pt_body, rpts, rpt_body, rpt_group, geo_start, geo_end, geo_group,
-                g_start, g_end,
+                rg_start, rg_end,
                 pairs, mask_a, mask_b, combo_group, combo_mask, pair_combo, Hcombo_glob,
                 ob_kind, ob_X, ob_par, ob_vs, ob_ve, ob_verts,
                 D, w, Wc, arcs, rates_arc, far, keep, window):
@@ -333,12 +349,12 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     s_lo = max(0, s_a - window)
     s_hi = min(T1 - 1, s_a + window)
     Dw = D[s_lo:s_hi + 1].copy()
-    a, o, Pw, r = state_kinematics(X, frame_body, X_BF, axis, rev, pts, pt_body, rpts,
+    a, o, Rw, r = state_kinematics(X, frame_body, X_BF, axis, rev, pts, pt_body, rpts,
                                    rpt_body, rpt_group, anc, G)
     K = ga.shape[0]
-    sep, drate = pair_certificates(Pw, a, o, rev, anc, geo_start, geo_end, geo_group, ga, gb,
-                                   normals, ob_idx, ob_kind, ob_X, ob_par, ob_vs, ob_ve,
-                                   ob_verts, Dw)
+    sep, drate = pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end,
+                                   geo_group, ga, gb, normals, ob_idx, ob_kind, ob_X, ob_par,
+                                   ob_vs, ob_ve, ob_verts, Dw)
     for k in range(K):
         if dist[k] <= 0.0 or normals[k, 0] != normals[k, 0]:
             sep[k] = -np.inf
@@ -384,14 +400,14 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
                     r_eff[g, j] = r[g, j] if rev[j] else 1.0
         lever = r_eff @ w.T
         gid = np.arange(G)
-        exact = group_rates(Pw, a, o, rev, Dw, g_start, g_end, gid, anc)
+        exact = group_rates(Rw, a, o, rev, Dw, rg_start, rg_end, gid, anc)
         for g in range(G):
             for s in range(T1):
                 rate[g, s] = lever[g, s]
             for s in range(s_lo, s_hi + 1):
                 rate[g, s] = exact[g, s - s_lo]
         Ec = combo_group.shape[0]
-        cexact = group_rates(Pw, a, o, rev, Dw, g_start, g_end, combo_group, combo_mask)
+        cexact = group_rates(Rw, a, o, rev, Dw, rg_start, rg_end, combo_group, combo_mask)
         crate = np.zeros((Ec, T1))
         for c in range(Ec):
             g = combo_group[c]

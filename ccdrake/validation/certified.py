@@ -184,6 +184,8 @@ class CertModel:
         self.rpts = np.vstack(rp)
         self.rpt_body = np.array(rb, dtype=np.int64)
         self.rpt_group = np.array(rg, dtype=np.int64)
+        self.rg_start = np.searchsorted(self.rpt_group, np.arange(G)).astype(np.int64)
+        self.rg_end = np.searchsorted(self.rpt_group, np.arange(G), side="right").astype(np.int64)
         self.pt_group = np.array(pt_group, dtype=np.int64)
         self.geo_start = np.array(geo_start, dtype=np.int64)
         self.geo_end = np.array(geo_end, dtype=np.int64)
@@ -277,9 +279,10 @@ class CertModel:
         plus the points' distance from the last origin bounds it; a prismatic coordinate in the
         chain makes it unbounded. Also the matching second-order matrices."""
         X = self.poses(q_ref)
-        _, o, Pw, _ = K.state_kinematics(X, self.frame_body, self.X_BF, self.axis, self.rev,
-                                         self.pts, self.pt_body, self.rpts, self.rpt_body,
-                                         self.rpt_group, self.anc, len(self.groups))
+        _, o, _, _ = K.state_kinematics(X, self.frame_body, self.X_BF, self.axis, self.rev,
+                                        self.pts, self.pt_body, self.rpts, self.rpt_body,
+                                        self.rpt_group, self.anc, len(self.groups))
+        Pw = np.einsum("pij,pj->pi", X[self.pt_body, :3, :3], self.pts) + X[self.pt_body, :3, 3]
         depth = self.down.sum(axis=0)
         G, n = self.anc.shape
         R = np.zeros((G, n))
@@ -477,8 +480,7 @@ class CertifiedSweep:
             np.array(nrm, dtype=float).reshape(K_, 3), np.array(dist, dtype=float),
             M.frame_body, M.X_BF, M.axis, M.rev, M.order, M.down, M.anc, M.Rglob, M.H_glob,
             M.pts, M.pt_body, M.rpts, M.rpt_body, M.rpt_group, M.geo_start, M.geo_end,
-            M.geo_group,
-            M.g_start, M.g_end, M.pairs, M.mask_a, M.mask_b, M.combo_group, M.combo_mask,
+            M.geo_group, M.rg_start, M.rg_end, M.pairs, M.mask_a, M.mask_b, M.combo_group, M.combo_mask,
             M.pair_combo, M.Hcombo_glob, M.ob_kind, M.ob_X, M.ob_par,
             M.ob_vs, M.ob_ve, M.ob_verts, self.D, self.w, self.Wc, self.arcs, self.rates_arc,
             self.far, self.keep, WINDOW)
