@@ -133,12 +133,15 @@ def pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end, geo_g
     sep (K,): ``min_{x in A} n.x - max_{y in B} n.y``, a lower bound on the distance whatever
         the normal (the separation of the two sets along n; exact when n is the optimal one);
     rate (K, S): for obstacle pairs, the largest normal speed ``max_{x in A} |n . v(x)|`` of
-        A's points for the joint directions D (S, n) (zero rows for robot pairs).
+        A's points for the joint directions D (S, n) (zero rows for robot pairs);
+    slope (K, S): the normal speed ``n . v(x*)`` of A's supporting point x* (argmin n . x, the
+        witness of a vertex contact): the separation's derivative along each direction.
     The robot's shape points ``pts`` (body frames) are placed at the body poses X.
     """
     K, S = ga.shape[0], D.shape[0]
     sep = np.empty(K)
     rate = np.zeros((K, S))
+    slope = np.zeros((K, S))
     nmax = 0
     for g in range(geo_start.shape[0]):
         nmax = max(nmax, geo_end[g] - geo_start[g])
@@ -148,12 +151,15 @@ def pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end, geo_g
         lo = np.inf
         g0 = ga[k]
         m = geo_end[g0] - geo_start[g0]
+        istar = 0
         for i in range(m):
             p = geo_start[g0] + i
             Xb = X[pt_body[p]]
             for c in range(3):
                 Pw[i, c] = Xb[c, 0] * pts[p, 0] + Xb[c, 1] * pts[p, 1] + Xb[c, 2] * pts[p, 2] + Xb[c, 3]
-            lo = min(lo, Pw[i, 0] * nx + Pw[i, 1] * ny + Pw[i, 2] * nz)
+            v = Pw[i, 0] * nx + Pw[i, 1] * ny + Pw[i, 2] * nz
+            if v < lo:
+                lo, istar = v, i
         if gb[k] >= 0:
             hi = -np.inf
             for p in range(geo_start[gb[k]], geo_end[gb[k]]):
@@ -180,7 +186,8 @@ def pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end, geo_g
             for i in range(m):
                 best = max(best, abs(Pw[i, 0] * mx + Pw[i, 1] * my + Pw[i, 2] * mz + c))
             rate[k, s] = best
-    return sep, rate
+            slope[k, s] = Pw[istar, 0] * mx + Pw[istar, 1] * my + Pw[istar, 2] * mz + c
+    return sep, rate, slope
 
 
 @njit(cache=True)
@@ -339,8 +346,9 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     motion), then one per reported obstacle pair (directional; not for arcs, where such pairs
     lower their group's budget). Returns budgets beta (E,), rates (E, T-1),
     second-order matrices Hin, Hout (E, n, n), the keys (robot geometry, obstacle geometry) of
-    the directional entries and their normals, cumulative group rates (G, T) and the window
-    [s_lo, s_hi].
+    the directional entries, their normals and slopes (separation derivatives along the window's
+    segments, see `pair_certificates`), cumulative group rates (G, T), the window
+    [s_lo, s_hi] and the coordinates' world axes and axis points (n, 3) at the state.
     """
     G, n = anc.shape
     Np = pairs.shape[0]
@@ -352,7 +360,7 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     a, o, Rw, r = state_kinematics(X, frame_body, X_BF, axis, rev, pts, pt_body, rpts,
                                    rpt_body, rpt_group, anc, G)
     K = ga.shape[0]
-    sep, drate = pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end,
+    sep, drate, dslope = pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end,
                                    geo_group, ga, gb, normals, ob_idx, ob_kind, ob_X, ob_par,
                                    ob_vs, ob_ve, ob_verts, Dw)
     for k in range(K):
@@ -383,6 +391,7 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     key_geo = np.empty(nkey, np.int64)
     key_ob = np.empty(nkey, np.int64)
     key_n = np.empty((nkey, 3))
+    key_slope = np.zeros((nkey, s_hi - s_lo + 1))
     for g in range(G):
         beta[g] = beta_g[g] - keep
     for i in range(Np):
@@ -454,6 +463,7 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
             key_geo[e - G - Np] = ga[k]
             key_ob[e - G - Np] = ob_idx[k]
             key_n[e - G - Np] = normals[k]
+            key_slope[e - G - Np] = dslope[k]
             beta[e] = sep[k] - keep
             for s in range(T1):
                 rate[e, s] = lever[g, s]
@@ -469,7 +479,7 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     for g in range(G):
         for s in range(T1):
             cum[g, s + 1] = cum[g, s] + rate[g, s]
-    return beta, rate, Hin, Hout, key_geo, key_ob, key_n, cum, s_lo, s_hi
+    return beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, cum, s_lo, s_hi, a, o
 
 
 @njit(cache=True)

@@ -74,9 +74,8 @@ FALLBACK_STEPS = 3.0  # an uncertified span moving at most this many dense steps
 PROBE_STEPS = 32.0  # ... and one between two states in collision, unless it moves more
 WINDOW = 1  # segments each side of a checked state with exact first-order rates and local radii
 SPLIT_MARGIN = 0.05  # a split point stays this fraction of the span away from its ends
-REFINE_ABS, REFINE_REL = 1e-3, 0.2  # valleys this close to the least clearance are searched
-REFINE_EVALS = 6  # queries per valley search
-REFINE_BUDGET = 12  # ... and per path
+REFINE_BUDGET = 4  # checks per path that locate the least clearance between checked states
+REFINE_ABS, REFINE_REL = 5e-4, 0.25  # ... where a span's model dips to within this of the least
 
 
 class Unsupported(Exception):
@@ -335,9 +334,11 @@ class _State:
     key_geo: np.ndarray  # (K,) robot geometry of each directional entry
     key_ob: np.ndarray  # (K,) obstacle geometry
     key_n: np.ndarray  # (K, 3) the pair's normal (towards the robot)
+    key_slope: np.ndarray  # (K, S) its separation's derivative along the window's segments
     cum_group: np.ndarray  # (G, T) cumulative group rates (span sizes)
     s_lo: int
     s_hi: int
+    slopes: tuple = ()  # per kind (obstacle, self): (distance, slope ahead, slope behind) / u
     fwd: tuple | None = None  # (limit, reach) cached
     bwd: tuple | None = None
 
@@ -399,13 +400,15 @@ class CertifiedSweep:
         e_n = np.stack([-np.sin(phi), np.cos(phi)], axis=1)
         d = P[1:, :2] - P[:-1, :2]
         lon = (d * e_u).sum(axis=1)
-        lat = np.abs((d * e_n).sum(axis=1))
+        slip = (d * e_n).sum(axis=1)
+        lat = np.abs(slip)
         p0 = P[:-1, :2]
         end = p0 + lon[:, None] * e_u
         c, s = np.cos(dth), np.sin(dth)
         turning = np.abs(dth) >= 1e-9
         rates = np.empty((len(M.groups), self.T - 1))
         origin = np.empty(self.T - 1)  # speed of the car's reference point (x, y), per unit u
+        arc = []  # per step: (dtheta, centre, slip velocity, straight velocity or None)
         for t in range(self.T - 1):
             q2 = pts[t, :, :2]
             if turning[t]:
@@ -417,12 +420,15 @@ class CertifiedSweep:
                                 (-a21 * rhs[0] + a11 * rhs[1]) / det])
                 v = abs(dth[t]) * np.linalg.norm(q2 - cen, axis=1) + lat[t]
                 origin[t] = abs(dth[t]) * float(np.linalg.norm(p0[t] - cen)) + lat[t]
+                arc.append((dth[t], cen, slip[t] * e_n[t], None))
             else:
                 v = abs(lon[t]) + lat[t] + abs(dth[t]) * np.linalg.norm(q2 - p0[t], axis=1)
                 origin[t] = abs(lon[t]) + lat[t]
+                arc.append((dth[t], None, None, lon[t] * e_u[t] + slip[t] * e_n[t]))
             for g in range(len(M.groups)):
                 rates[g, t] = v[M.g_start[g]:M.g_end[g]].max()
         self.origin_rate = origin * (1 + 1e-9) + 1e-12
+        self._arc = arc
         return rates * (1 + 1e-9) + 1e-12
 
     # ------------------------------------------------------------------ checking a state
@@ -447,10 +453,14 @@ class CertifiedSweep:
         clear, self_clear, ok = st.max_distance, st.max_distance, True
         ga, gb, ob, nrm, dist = [], [], [], [], []
         is_robot, geo_of, obs_of = V._is_robot, M.geo_of, M.obs_of
+        near = [None, None]  # the closest obstacle pair and self pair
         for p in pairs:
             d = p.distance
             a, b = p.id_A, p.id_B
             ra, rb = is_robot[a], is_robot[b]
+            k = 1 if ra and rb else 0
+            if near[k] is None or d < near[k].distance:
+                near[k] = p
             if ra and rb:
                 self_clear = min(self_clear, d)
                 ga.append(geo_of[a])
@@ -484,9 +494,11 @@ class CertifiedSweep:
             M.pair_combo, M.Hcombo_glob, M.ob_kind, M.ob_X, M.ob_par,
             M.ob_vs, M.ob_ve, M.ob_verts, self.D, self.w, self.Wc, self.arcs, self.rates_arc,
             self.far, self.keep, WINDOW)
-        beta, rate, Hin, Hout, key_geo, key_ob, key_n, cum, s_lo, s_hi = out
+        beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, cum, s_lo, s_hi, ax, og = out
         s = _State(u, float(clear), float(self_clear), ok, beta, rate, Hin, Hout, key_geo,
-                   key_ob, key_n, cum, int(s_lo), int(s_hi))
+                   key_ob, key_n, key_slope, cum, int(s_lo), int(s_hi))
+        if ok:
+            s.slopes = tuple(self._slopes(u, p, ax, og) for p in near)
         self.states[u] = s
         return s
 
@@ -513,7 +525,7 @@ class CertifiedSweep:
     # ------------------------------------------------------------------ the walk
     def run(self):
         """Certify the path span by span, check the dense samples of the spans left over, and
-        search the valleys of the clearance between checked states (`_refine_minima`).
+        locate the least clearance between checked states (`_refine_minima`).
         Returns the dense samples checked (sorted u) and their outcome as
         `Validator._contacts` gives it: (clear, self_clear, first violation, number of
         violating samples)."""
@@ -522,7 +534,6 @@ class CertifiedSweep:
         self.fallback: list = []
         self._dense_u: list = []
         self._dense_out = [self.st.max_distance, self.st.max_distance, None, 0]
-        self._extra: list = []  # (u, clear, self_clear) of the valley searches
         stack = [(self.check(0.0).u, self.check(float(T - 1)).u)]
         self._check_dense(self._walk(stack))
         self._refine_minima()
@@ -586,66 +597,125 @@ class CertifiedSweep:
 
     def min_clearances(self) -> tuple[float, float]:
         """Least robot-obstacle and self clearances over the dense samples checked, the states
-        that end certified spans and the valley searches (true clearances of the path, capped
-        at max_distance)."""
+        checked in free space (true clearances of the path, capped at max_distance)."""
         c, sc = self._dense_out[0], self._dense_out[1]
         for s in self.states.values():
             if s.ok:
                 c, sc = min(c, s.clear), min(sc, s.self_clear)
-        for _, x, y in self._extra:
-            c, sc = min(c, x), min(sc, y)
         return c, sc
+
+    def _velocity(self, u: float, gid, p_W: np.ndarray, ax, og, fwd: bool):
+        """Velocity (3,) per unit u of the world point p_W fixed on robot geometry gid, along
+        the path at u, ahead (fwd) or behind; None at an end of the path."""
+        M, T = self.M, self.T
+        s = min(math.floor(u), T - 2)
+        if not fwd and u <= s:  # at a waypoint: the segment before it
+            s -= 1
+        if s < 0:
+            return None
+        if self.arcs:
+            dth, cen, vslip, straight = self._arc[s]
+            if straight is not None:
+                return np.r_[straight, 0.0]
+            r = p_W[:2] - cen
+            return np.r_[dth * -r[1] + vslip[0], dth * r[0] + vslip[1], 0.0]
+        g = int(M.geo_group[M.geo_of[gid]])
+        d = self.D[s] * M.anc[g]
+        om = (d[M.rev, None] * ax[M.rev]).sum(axis=0)
+        v0 = -(d[M.rev, None] * np.cross(ax[M.rev], og[M.rev])).sum(axis=0) + (
+            d[~M.rev, None] * ax[~M.rev]).sum(axis=0)
+        return np.cross(om, p_W) + v0
+
+    def _slopes(self, u: float, p, ax, og) -> tuple | None:
+        """(distance, its derivative along the path ahead, behind) per unit u of a reported
+        pair at u, from its witness points (the distance of separated convex shapes changes
+        at the normal speed of the witness points); None without a pair."""
+        if p is None or not p.distance > 0:
+            return None
+        V = self.V
+        qo = V.sd.query_object()
+        n = np.asarray(p.nhat_BA_W)
+        pa = qo.GetPoseInWorld(p.id_A).multiply(p.p_ACa)
+        pb = qo.GetPoseInWorld(p.id_B).multiply(p.p_BCb)
+        out = [float(p.distance)]
+        for fwd in (True, False):
+            va = self._velocity(u, p.id_A, pa, ax, og, fwd) if V._is_robot[p.id_A] else 0.0
+            vb = self._velocity(u, p.id_B, pb, ax, og, fwd) if V._is_robot[p.id_B] else 0.0
+            out.append(None if va is None or vb is None else float(n @ (va - vb)))
+        return tuple(out)
 
     def _refine_minima(self) -> None:
         """Between checked states the clearance may dip below both (a certified step only
-        keeps it above ``certify_clearance``). Around each valley of the checked states'
-        clearances (robot-obstacle and self) within ``max(REFINE_ABS, REFINE_REL * least)`` of
-        the least found, the clearance is minimised along the certified spans next to it
-        (bounded Brent search, a few queries; deepest valleys first, at most `REFINE_BUDGET`
-        queries in all) so that the reported minimum is the path's."""
-        from scipy.optimize import minimize_scalar
+        keeps it above ``certify_clearance``). Each certified span gets a cubic model of the
+        clearance (robot-obstacle, and self) from the distances and slopes of the closest
+        pairs at its ends (`_slopes`); the spans whose model dips to near the least clearance
+        found (`REFINE_ABS`, `REFINE_REL`: the models are rough) are checked at the model's
+        minimum, lowest first, splitting them, at most `REFINE_BUDGET` checks per path, so
+        that the reported minimum is the path's."""
+        import heapq
 
-        st, V = self.st, self.V
-        spans = sorted(self.certified)
-        if not spans:
-            return
-        nxt = {a: b for a, b in spans}
-        prv = {b: a for a, b in spans}
-        us = sorted(u for u in self.states if self.states[u].ok and (u in nxt or u in prv))
+        st = self.st
+        budget = REFINE_BUDGET
         for kind in (0, 1):
-            vals = {u: (self.states[u].clear, self.states[u].self_clear)[kind] for u in us}
-            valleys = []
-            for u in us:
-                v = vals[u]
-                lo, hi = prv.get(u, u), nxt.get(u, u)
-                if v < st.max_distance and vals.get(lo, np.inf) >= v <= vals.get(hi, np.inf):
-                    valleys.append((v, u, lo, hi))
-            budget = REFINE_BUDGET
-            for v, u, lo, hi in sorted(valleys):
+            heap = []
+            for a, b in self.certified:
+                pred = self._predict(a, b, kind)
+                if pred is not None:
+                    heapq.heappush(heap, (pred[0], a, b, pred[1]))
+            while heap and budget > 0:
+                pred, a, b, m = heapq.heappop(heap)
                 least = self.min_clearances()[kind]
-                if v > least + max(REFINE_ABS, REFINE_REL * least) or budget <= 0:
+                if pred >= least + REFINE_ABS + REFINE_REL * least or pred >= st.max_distance:
                     break
-                rate = max(self._size(self.states[u], lo), self._size(self.states[u], hi),
-                           1e-12) / max(hi - lo, 1e-12)
-                xatol = 0.5 * st.step / rate  # in u: about half a dense step of motion
-                n_eval = [0]
+                self.check(m)
+                budget -= 1
+                self.certified.remove((a, b))
+                self.certified += [(a, m), (m, b)]
+                for x, y in ((a, m), (m, b)):
+                    pr = self._predict(x, y, kind)
+                    if pr is not None:
+                        heapq.heappush(heap, (pr[0], x, y, pr[1]))
 
-                def f(x, kind=kind, n_eval=n_eval):
-                    n_eval[0] += 1
-                    q = V._interp(self.P, np.array([x]))[0]
-                    c = sc = st.max_distance
-                    for is_self, _, _, d in V._pairs(q, st.max_distance):
-                        if is_self:
-                            sc = min(sc, d)
-                        else:
-                            c = min(c, d)
-                    self._extra.append((float(x), max(c, 0.0), max(sc, 0.0)))
-                    return (c, sc)[kind]
-
-                if hi - lo > 2 * xatol:
-                    minimize_scalar(f, bounds=(lo, hi), method="bounded",
-                                    options={"xatol": xatol, "maxiter": min(REFINE_EVALS, budget)})
-                budget -= n_eval[0]
+    def _predict(self, a: float, b: float, kind: int):
+        """(least value, where) of the cubics through the distances and slopes at the ends of a
+        certified span (the closest pair's; for obstacles also every pair reported at both
+        ends, from its verified separation), or None without a dip below the ends."""
+        sa, sb = self.states[a], self.states[b]
+        ca, ma, cb, mb = [], [], [], []
+        if sa.slopes and sb.slopes and sa.slopes[kind] is not None and \
+                sb.slopes[kind] is not None and sa.slopes[kind][1] is not None and \
+                sb.slopes[kind][2] is not None:
+            ca.append(sa.slopes[kind][0])
+            ma.append(sa.slopes[kind][1])
+            cb.append(sb.slopes[kind][0])
+            mb.append(sb.slopes[kind][2])
+        if kind == 0 and not self.arcs and sa.key_geo.size and sb.key_geo.size:
+            G, Np = len(self.M.groups), len(self.M.pairs)
+            ia = {(g, o): i for i, (g, o) in enumerate(zip(sa.key_geo.tolist(), sa.key_ob.tolist()))}
+            fa = min(math.floor(a), self.T - 2) - sa.s_lo  # the segment ahead of a
+            fb = min(math.floor(b), self.T - 2)
+            fb = (fb - 1 if b <= fb else fb) - sb.s_lo  # the segment behind b
+            if 0 <= fa < sa.key_slope.shape[1] and 0 <= fb < sb.key_slope.shape[1]:
+                for j, key in enumerate(zip(sb.key_geo.tolist(), sb.key_ob.tolist())):
+                    i = ia.get(key)
+                    if i is not None:
+                        ca.append(sa.beta[G + Np + i] + self.keep)
+                        ma.append(sa.key_slope[i, fa])
+                        cb.append(sb.beta[G + Np + j] + self.keep)
+                        mb.append(sb.key_slope[j, fb])
+        if not ca:
+            return None
+        ca, ma, cb, mb = (np.asarray(x, dtype=float)[:, None] for x in (ca, ma, cb, mb))
+        L = b - a
+        t = np.linspace(0.0, 1.0, 33)[None, 1:-1]
+        h00, h10 = 2 * t**3 - 3 * t**2 + 1, t**3 - 2 * t**2 + t
+        h01, h11 = -2 * t**3 + 3 * t**2, t**3 - t**2
+        c = h00 * ca + h10 * L * ma + h01 * cb + h11 * L * mb
+        c = np.where(c < np.minimum(ca, cb), c, np.inf)  # only dips below a model's ends
+        k, i = np.unravel_index(int(np.argmin(c)), c.shape)
+        if not np.isfinite(c[k, i]):
+            return None
+        return float(c[k, i]), a + float(t[0, i]) * L
 
     def arc_limit_samples(self, lower: np.ndarray, upper: np.ndarray, tol: float) -> np.ndarray:
         """Dense sample parameters where the car's joint limits must be checked: along arcs the

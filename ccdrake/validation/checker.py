@@ -383,7 +383,7 @@ class Validator:
         else:  # the certified steps' ends are true clearances of the path too
             _, _, first_bad, n_bad = dense_out
             clear, self_clear = sweep.min_clearances()
-            n_checks = len(set(u.tolist()) | set(sweep.states)) + len(sweep._extra)
+            n_checks = len(set(u.tolist()) | set(sweep.states))
         n_viol += n_bad
         if first_bad is not None:
             violations.append(first_bad)
