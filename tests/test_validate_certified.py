@@ -130,7 +130,7 @@ def test_verified_separation_is_a_lower_bound_and_tight_along_drakes_normal():
                 p.id_B, p.id_A, -np.asarray(p.nhat_BA_W))
             for normal, tight in [(n, True)] + [(v / np.linalg.norm(v), False)
                                                  for v in rng.normal(size=(3, 3))]:
-                sep, _ = K.pair_certificates(
+                sep, _, _ = K.pair_certificates(
                     X, M.pts, M.pt_body, a, o, M.rev, M.anc, M.geo_start, M.geo_end, M.geo_group,
                     np.array([M.geo_of[ga]]), np.array([-1]), normal[None].copy(),
                     np.array([M.obs_of[ob]]), M.ob_kind, M.ob_X, M.ob_par, M.ob_vs, M.ob_ve,
