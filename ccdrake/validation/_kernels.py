@@ -135,7 +135,8 @@ def pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end, geo_g
     rate (K, S): for obstacle pairs, the largest normal speed ``max_{x in A} |n . v(x)|`` of
         A's points for the joint directions D (S, n) (zero rows for robot pairs);
     slope (K, S): the normal speed ``n . v(x*)`` of A's supporting point x* (argmin n . x, the
-        witness of a vertex contact): the separation's derivative along each direction.
+        witness of a vertex contact), minus that of B's (argmax n . y) for robot pairs: the
+        separation's derivative along each direction.
     The robot's shape points ``pts`` (body frames) are placed at the body poses X.
     """
     K, S = ga.shape[0], D.shape[0]
@@ -162,14 +163,27 @@ def pair_certificates(X, pts, pt_body, a, o, rev, anc, geo_start, geo_end, geo_g
                 lo, istar = v, i
         if gb[k] >= 0:
             hi = -np.inf
+            yb = np.zeros(3)
             for p in range(geo_start[gb[k]], geo_end[gb[k]]):
                 Xb = X[pt_body[p]]
-                v = 0.0
-                for c in range(3):
-                    v += (Xb[c, 0] * pts[p, 0] + Xb[c, 1] * pts[p, 1] + Xb[c, 2] * pts[p, 2]
-                          + Xb[c, 3]) * normals[k, c]
-                hi = max(hi, v)
+                y0 = Xb[0, 0] * pts[p, 0] + Xb[0, 1] * pts[p, 1] + Xb[0, 2] * pts[p, 2] + Xb[0, 3]
+                y1 = Xb[1, 0] * pts[p, 0] + Xb[1, 1] * pts[p, 1] + Xb[1, 2] * pts[p, 2] + Xb[1, 3]
+                y2 = Xb[2, 0] * pts[p, 0] + Xb[2, 1] * pts[p, 1] + Xb[2, 2] * pts[p, 2] + Xb[2, 3]
+                v = y0 * nx + y1 * ny + y2 * nz
+                if v > hi:
+                    hi = v
+                    yb[0], yb[1], yb[2] = y0, y1, y2
             sep[k] = lo - hi
+            for s in range(S):
+                oa, va = _twist(a, o, rev, anc[geo_group[ga[k]]], D[s])
+                ob, vb = _twist(a, o, rev, anc[geo_group[gb[k]]], D[s])
+                d = 0.0
+                for c in range(3):
+                    c1, c2 = (c + 1) % 3, (c + 2) % 3
+                    wa = oa[c1] * Pw[istar, c2] - oa[c2] * Pw[istar, c1] + va[c]
+                    wb = ob[c1] * yb[c2] - ob[c2] * yb[c1] + vb[c]
+                    d += normals[k, c] * (wa - wb)
+                slope[k, s] = d
             continue
         i = ob_idx[k]
         sep[k] = lo - support(ob_kind[i], ob_X[i], ob_par[i], ob_vs[i], ob_ve[i], ob_verts,
@@ -347,7 +361,8 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     lower their group's budget). Returns budgets beta (E,), rates (E, T-1),
     second-order matrices Hin, Hout (E, n, n), the keys (robot geometry, obstacle geometry) of
     the directional entries, their normals and slopes (separation derivatives along the window's
-    segments, see `pair_certificates`), cumulative group rates (G, T), the window
+    segments, see `pair_certificates`), the reported self pairs (geometries, separations,
+    slopes), cumulative group rates (G, T), the window
     [s_lo, s_hi] and the coordinates' world axes and axis points (n, 3) at the state.
     """
     G, n = anc.shape
@@ -392,6 +407,20 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     key_ob = np.empty(nkey, np.int64)
     key_n = np.empty((nkey, 3))
     key_slope = np.zeros((nkey, s_hi - s_lo + 1))
+    nself = 0
+    for k in range(K):
+        if gb[k] >= 0:
+            nself += 1
+    self_geo = np.empty((nself, 2), np.int64)
+    self_sep = np.empty(nself)
+    self_slope = np.empty((nself, s_hi - s_lo + 1))
+    i = 0
+    for k in range(K):
+        if gb[k] >= 0:
+            self_geo[i, 0], self_geo[i, 1] = ga[k], gb[k]
+            self_sep[i] = sep[k]
+            self_slope[i] = dslope[k]
+            i += 1
     for g in range(G):
         beta[g] = beta_g[g] - keep
     for i in range(Np):
@@ -479,7 +508,8 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
     for g in range(G):
         for s in range(T1):
             cum[g, s + 1] = cum[g, s] + rate[g, s]
-    return beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, cum, s_lo, s_hi, a, o
+    return (beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, self_geo, self_sep,
+            self_slope, cum, s_lo, s_hi, a, o)
 
 
 @njit(cache=True)
@@ -553,3 +583,26 @@ def arc_config(P, u):
     out[0] += lam * lat * nx
     out[1] += lam * lat * ny
     return out
+
+
+@njit(cache=True)
+def predict_dip(L, ka, sep_a, slope_a, kb, sep_b, slope_b):
+    """The least value and where (fraction of the span) of the cubics through the separations
+    and slopes of the pairs reported at both ends of a span of length L: ka (Ka, 2) keys and
+    sep_a (Ka,) / slope_a (Ka,) (slope along the span, per unit u) at its start, kb, sep_b,
+    slope_b at its end. Only dips below both ends count: (inf, 0) without one."""
+    best, where = np.inf, 0.0
+    for i in range(ka.shape[0]):
+        for j in range(kb.shape[0]):
+            if ka[i, 0] != kb[j, 0] or ka[i, 1] != kb[j, 1]:
+                continue
+            ca, ma, cb, mb = sep_a[i], slope_a[i], sep_b[j], slope_b[j]
+            lo = min(ca, cb)
+            for k in range(1, 32):
+                t = k / 32.0
+                c = ((2 * t**3 - 3 * t**2 + 1) * ca + (t**3 - 2 * t**2 + t) * L * ma
+                     + (-2 * t**3 + 3 * t**2) * cb + (t**3 - t**2) * L * mb)
+                if c < lo and c < best:
+                    best, where = c, t
+            break
+    return best, where

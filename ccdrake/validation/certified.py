@@ -335,6 +335,9 @@ class _State:
     key_ob: np.ndarray  # (K,) obstacle geometry
     key_n: np.ndarray  # (K, 3) the pair's normal (towards the robot)
     key_slope: np.ndarray  # (K, S) its separation's derivative along the window's segments
+    self_geo: np.ndarray  # (Ks, 2) reported self pairs (robot geometries)
+    self_sep: np.ndarray  # (Ks,)
+    self_slope: np.ndarray  # (Ks, S)
     cum_group: np.ndarray  # (G, T) cumulative group rates (span sizes)
     s_lo: int
     s_hi: int
@@ -494,10 +497,12 @@ class CertifiedSweep:
             M.pair_combo, M.Hcombo_glob, M.ob_kind, M.ob_X, M.ob_par,
             M.ob_vs, M.ob_ve, M.ob_verts, self.D, self.w, self.Wc, self.arcs, self.rates_arc,
             self.far, self.keep, WINDOW)
-        beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, cum, s_lo, s_hi, ax, og = out
+        (beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, self_geo, self_sep, self_slope,
+         cum, s_lo, s_hi, ax, og) = out
         s = _State(u, float(clear), float(self_clear), ok, beta, rate, Hin, Hout, key_geo,
-                   key_ob, key_n, key_slope, cum, int(s_lo), int(s_hi))
-        if ok:
+                   key_ob, key_n, key_slope, self_geo, self_sep, self_slope, cum, int(s_lo),
+                   int(s_hi))
+        if ok and self.arcs:  # (the car's steps are arcs: slopes of its closest pairs here)
             s.slopes = tuple(self._slopes(u, p, ax, og) for p in near)
         self.states[u] = s
         return s
@@ -678,44 +683,38 @@ class CertifiedSweep:
 
     def _predict(self, a: float, b: float, kind: int):
         """(least value, where) of the cubics through the distances and slopes at the ends of a
-        certified span (the closest pair's; for obstacles also every pair reported at both
-        ends, from its verified separation), or None without a dip below the ends."""
+        certified span (every pair reported at both ends, from its verified separation and the
+        slope of its supporting points; the car: its closest pairs, from Drake's witnesses),
+        or None without a dip below the ends."""
         sa, sb = self.states[a], self.states[b]
-        ca, ma, cb, mb = [], [], [], []
-        if sa.slopes and sb.slopes and sa.slopes[kind] is not None and \
-                sb.slopes[kind] is not None and sa.slopes[kind][1] is not None and \
-                sb.slopes[kind][2] is not None:
-            ca.append(sa.slopes[kind][0])
-            ma.append(sa.slopes[kind][1])
-            cb.append(sb.slopes[kind][0])
-            mb.append(sb.slopes[kind][2])
-        if kind == 0 and not self.arcs and sa.key_geo.size and sb.key_geo.size:
-            G, Np = len(self.M.groups), len(self.M.pairs)
-            ia = {(g, o): i for i, (g, o) in enumerate(zip(sa.key_geo.tolist(), sa.key_ob.tolist()))}
+        L = b - a
+        if self.arcs:
+            if not (sa.slopes and sb.slopes) or sa.slopes[kind] is None or \
+                    sb.slopes[kind] is None or sa.slopes[kind][1] is None or \
+                    sb.slopes[kind][2] is None:
+                return None
+            ka = kb = np.zeros((1, 2), np.int64)
+            c, t = K.predict_dip(L, ka, np.array([sa.slopes[kind][0]]),
+                                 np.array([sa.slopes[kind][1]]), kb,
+                                 np.array([sb.slopes[kind][0]]), np.array([sb.slopes[kind][2]]))
+        else:
             fa = min(math.floor(a), self.T - 2) - sa.s_lo  # the segment ahead of a
             fb = min(math.floor(b), self.T - 2)
             fb = (fb - 1 if b <= fb else fb) - sb.s_lo  # the segment behind b
-            if 0 <= fa < sa.key_slope.shape[1] and 0 <= fb < sb.key_slope.shape[1]:
-                for j, key in enumerate(zip(sb.key_geo.tolist(), sb.key_ob.tolist())):
-                    i = ia.get(key)
-                    if i is not None:
-                        ca.append(sa.beta[G + Np + i] + self.keep)
-                        ma.append(sa.key_slope[i, fa])
-                        cb.append(sb.beta[G + Np + j] + self.keep)
-                        mb.append(sb.key_slope[j, fb])
-        if not ca:
+            if not (0 <= fa < sa.key_slope.shape[1] and 0 <= fb < sb.key_slope.shape[1]):
+                return None
+            if kind == 0:
+                G, Np = len(self.M.groups), len(self.M.pairs)
+                c, t = K.predict_dip(
+                    L, np.stack([sa.key_geo, sa.key_ob], axis=1), sa.beta[G + Np:] + self.keep,
+                    sa.key_slope[:, fa].copy(), np.stack([sb.key_geo, sb.key_ob], axis=1),
+                    sb.beta[G + Np:] + self.keep, sb.key_slope[:, fb].copy())
+            else:
+                c, t = K.predict_dip(L, sa.self_geo, sa.self_sep, sa.self_slope[:, fa].copy(),
+                                     sb.self_geo, sb.self_sep, sb.self_slope[:, fb].copy())
+        if not math.isfinite(c):
             return None
-        ca, ma, cb, mb = (np.asarray(x, dtype=float)[:, None] for x in (ca, ma, cb, mb))
-        L = b - a
-        t = np.linspace(0.0, 1.0, 33)[None, 1:-1]
-        h00, h10 = 2 * t**3 - 3 * t**2 + 1, t**3 - 2 * t**2 + t
-        h01, h11 = -2 * t**3 + 3 * t**2, t**3 - t**2
-        c = h00 * ca + h10 * L * ma + h01 * cb + h11 * L * mb
-        c = np.where(c < np.minimum(ca, cb), c, np.inf)  # only dips below a model's ends
-        k, i = np.unravel_index(int(np.argmin(c)), c.shape)
-        if not np.isfinite(c[k, i]):
-            return None
-        return float(c[k, i]), a + float(t[0, i]) * L
+        return float(c), a + float(t) * L
 
     def arc_limit_samples(self, lower: np.ndarray, upper: np.ndarray, tol: float) -> np.ndarray:
         """Dense sample parameters where the car's joint limits must be checked: along arcs the
