@@ -40,6 +40,7 @@ SETS = {
         "load:franka_slot", "load:franka_wedge",
     ],
     "slow": ["load:maze:0", "load:dish-rack:0", "load:dish-rack:1"],
+    "hard": [f"load:tool-extraction-hard:{s}" for s in range(10)],
 }
 
 
@@ -157,7 +158,7 @@ def _graze(V, X, Y, label: str, log) -> list[tuple[str, np.ndarray]]:
         log(f"  {label}: dense disagrees with certified at the bracket ({dl.valid}, {dh.valid})")
         out += [(f"{label}_disagree_lo", path(lo)), (f"{label}_disagree_hi", path(hi))]
         return out
-    for _ in range(30):  # dense bisection down to the boundary
+    for _ in range(22):  # dense bisection down to the boundary
         m = 0.5 * (lo + hi)
         if m in (lo, hi):
             break

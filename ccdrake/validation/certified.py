@@ -74,8 +74,8 @@ FALLBACK_STEPS = 3.0  # an uncertified span moving at most this many dense steps
 PROBE_STEPS = 32.0  # ... and one between two states in collision, unless it moves more
 WINDOW = 1  # segments each side of a checked state with exact first-order rates and local radii
 SPLIT_MARGIN = 0.05  # a split point stays this fraction of the span away from its ends
-REFINE_BUDGET = 4  # checks per path that locate the least clearance between checked states
-REFINE_ABS, REFINE_REL = 5e-4, 0.25  # ... where a span's model dips to within this of the least
+REFINE_BUDGET = 8  # checks per path that locate the least clearance between checked states
+REFINE_ABS, REFINE_REL = 3e-4, 0.1  # ... where a span's model dips to within this of the least
 
 
 class Unsupported(Exception):
@@ -655,31 +655,34 @@ class CertifiedSweep:
         clearance (robot-obstacle, and self) from the distances and slopes of the closest
         pairs at its ends (`_slopes`); the spans whose model dips to near the least clearance
         found (`REFINE_ABS`, `REFINE_REL`: the models are rough) are checked at the model's
-        minimum, lowest first, splitting them, at most `REFINE_BUDGET` checks per path, so
-        that the reported minimum is the path's."""
+        minimum, lowest first, each span before the parts of any, splitting them, at most
+        `REFINE_BUDGET` checks per path, so that the reported minimum is the path's."""
         import heapq
 
         st = self.st
         budget = REFINE_BUDGET
         for kind in (0, 1):
-            heap = []
+            heap = []  # (round, predicted value, span, where): each span once before its parts
             for a, b in self.certified:
                 pred = self._predict(a, b, kind)
                 if pred is not None:
-                    heapq.heappush(heap, (pred[0], a, b, pred[1]))
+                    heapq.heappush(heap, (0, pred[0], a, b, pred[1]))
             while heap and budget > 0:
-                pred, a, b, m = heapq.heappop(heap)
+                level, pred, a, b, m = heapq.heappop(heap)
                 least = self.min_clearances()[kind]
-                if pred >= least + REFINE_ABS + REFINE_REL * least or pred >= st.max_distance:
-                    break
+                near = REFINE_ABS + REFINE_REL * least if level == 0 else -REFINE_ABS * 0.1
+                if pred >= least + near or pred >= st.max_distance:
+                    continue  # (the parts of a checked span: only a clear new minimum)
                 self.check(m)
                 budget -= 1
                 self.certified.remove((a, b))
                 self.certified += [(a, m), (m, b)]
                 for x, y in ((a, m), (m, b)):
+                    if self._size(self.states[x], y) <= 2 * st.step:
+                        continue  # resolved to the dense samples' scale
                     pr = self._predict(x, y, kind)
                     if pr is not None:
-                        heapq.heappush(heap, (pr[0], x, y, pr[1]))
+                        heapq.heappush(heap, (level + 1, pr[0], x, y, pr[1]))
 
     def _predict(self, a: float, b: float, kind: int):
         """(least value, where) of the cubics through the distances and slopes at the ends of a
