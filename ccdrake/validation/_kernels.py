@@ -436,7 +436,13 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
             for j in range(n):
                 if anc[g, j]:
                     r_eff[g, j] = r[g, j] if rev[j] else 1.0
-        lever = r_eff @ w.T
+        lever = np.zeros((G, T1))
+        for g in range(G):
+            for t in range(T1):
+                v = 0.0
+                for j in range(n):
+                    v += r_eff[g, j] * w[t, j]
+                lever[g, t] = v
         gid = np.arange(G)
         exact = group_rates(Rw, a, o, rev, Dw, rg_start, rg_end, gid, anc)
         for g in range(G):
@@ -476,14 +482,14 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
             Cc[c] = Cl[combo_group[c]]
         Hc = second_order(Cc, rev, down, anc, combo_mask, True)
         for g in range(G):
-            Hin[g] = Hg[g]
-            Hout[g] = H_glob[g]
+            _copy_add(Hin[g], Hg[g])
+            _copy_add(Hout[g], H_glob[g])
         for i in range(Np):
             for side in range(2):
                 c = pair_combo[i, side]
                 if c >= 0:
-                    Hin[G + i] += Hc[c]
-                    Hout[G + i] += Hcombo_glob[c]
+                    _copy_add(Hin[G + i], Hc[c])
+                    _copy_add(Hout[G + i], Hcombo_glob[c])
         e = G + Np
         for k in range(K):
             if gb[k] >= 0:
@@ -498,8 +504,8 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
                 rate[e, s] = lever[g, s]
             for s in range(s_lo, s_hi + 1):
                 rate[e, s] = drate[k, s - s_lo]
-            Hin[e] = Hg[g]
-            Hout[e] = H_glob[g]
+            _copy_add(Hin[e], Hg[g])
+            _copy_add(Hout[e], H_glob[g])
             e += 1
     if not ok:
         for e in range(E):
@@ -510,6 +516,14 @@ def build_state(u, X, ok, ga, gb, ob_idx, normals, dist,
             cum[g, s + 1] = cum[g, s] + rate[g, s]
     return (beta, rate, Hin, Hout, key_geo, key_ob, key_n, key_slope, self_geo, self_sep,
             self_slope, cum, s_lo, s_hi, a, o)
+
+
+@njit(cache=True)
+def _copy_add(dst, src):
+    """dst += src for (n, n) arrays (dst starts at zero where it is a copy)."""
+    for j in range(dst.shape[0]):
+        for k in range(dst.shape[1]):
+            dst[j, k] += src[j, k]
 
 
 @njit(cache=True)
