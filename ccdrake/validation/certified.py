@@ -369,6 +369,7 @@ class CertifiedSweep:
         self.w = np.abs(self.D)
         self.Wc = np.vstack([np.zeros(P.shape[1]), np.cumsum(self.w, axis=0)])
         self.states: dict[float, _State] = {}
+        self._least = [st.max_distance, st.max_distance]  # over the free states checked
         self._check_budget()
 
     # ------------------------------------------------------------------ path set-up
@@ -505,6 +506,9 @@ class CertifiedSweep:
         if ok and self.arcs:  # (the car's steps are arcs: slopes of its closest pairs here)
             s.slopes = tuple(self._slopes(u, p, ax, og) for p in near)
         self.states[u] = s
+        if ok:
+            self._least[0] = min(self._least[0], s.clear)
+            self._least[1] = min(self._least[1], s.self_clear)
         return s
 
     def _reach(self, s: _State, limit: float) -> np.ndarray:
@@ -603,11 +607,8 @@ class CertifiedSweep:
     def min_clearances(self) -> tuple[float, float]:
         """Least robot-obstacle and self clearances over the dense samples checked, the states
         checked in free space (true clearances of the path, capped at max_distance)."""
-        c, sc = self._dense_out[0], self._dense_out[1]
-        for s in self.states.values():
-            if s.ok:
-                c, sc = min(c, s.clear), min(sc, s.self_clear)
-        return c, sc
+        return (min(self._dense_out[0], self._least[0]),
+                min(self._dense_out[1], self._least[1]))
 
     def _velocity(self, u: float, gid, p_W: np.ndarray, ax, og, fwd: bool):
         """Velocity (3,) per unit u of the world point p_W fixed on robot geometry gid, along

@@ -305,9 +305,14 @@ class StateCheck:
         return "; ".join(parts)
 
 
+_DEFAULT: list = []  # the default settings, built once (checking the fields takes a millisecond)
+
+
 def _settings(settings) -> ValidationSettings:
     if settings is None:
-        return ValidationSettings()
+        if not _DEFAULT:
+            _DEFAULT.append(ValidationSettings())
+        return _DEFAULT[0]
     if not isinstance(settings, ValidationSettings):
         raise SettingsError(
             f"validate: settings must be a ValidationSettings or None; got "
