@@ -23,7 +23,8 @@ class ValidationSettings:
     joint_tolerance : allowed excess over a joint limit, rad or m (default 1e-6).
     contact_tolerance : a pair collides when its signed distance is below minus this, m
         (default 0: any penetration counts; touching at exactly 0 does not).
-    max_checks : refuse paths needing more dense samples than this (default 2,000,000).
+    max_checks : refuse paths needing more dense samples than this (default 2,000,000; the
+        certified method estimates the count from above by its motion bounds).
     end_tolerance : how far the first waypoint may be from the start, and the last from a
         joint goal, per joint, rad (m for the car's x and y) (default 1e-4).
     goal_position_tolerance : a pose goal is reached when the goal frame's origin is within
