@@ -18,7 +18,10 @@ collision) is checked at exactly the dense check's samples there (`DenseCells`, 
 the samples of `Validator.dense_samples`). Violations are taken from those dense samples only,
 so a path is rejected exactly when a dense sample is in collision: the certified method accepts
 and rejects the same paths as the dense method. The minimum clearances reported are the least
-over the dense samples checked and the certified spans' ends.
+over the dense samples checked and the free states checked; since a certified span only keeps
+its clearance above ``certify_clearance``, a few more states (`REFINE_BUDGET`) are checked where
+cubic models of the pairs' distances between a span's ends dip to the least found
+(`CertifiedSweep._refine_minima`).
 
 Motion bounds (straight joint-space segments: the Franka, the holonomic car)
 --------------------------------------------------------------------------
@@ -31,15 +34,16 @@ the deeper revolute axis of two related joints, 1 for a prismatic joint under a 
 
 with l_s the length of segment s covered and dW the joint travel from a to u (`_kernels.reach`
 solves this piecewise quadratic for the reach). Near the state (`WINDOW` segments each side) the
-first-order rates are exact (per part, the largest over its vertices: the speed is convex in p)
-and H uses the axis distances at the state grown by the travel; beyond, the rates are
-``sum_j |D_sj| r_j`` (joint levers at the state) and H uses configuration-independent chain
-bounds. For a pair reported by Drake the bound is *directional*: only the displacement along
+first-order rates are exact (per part, the largest over the corners of its geometries' boxes:
+the speed is convex in p) and H uses the axis distances at the state grown by the travel;
+beyond, the rates are ``sum_j |D_sj| r_j`` (joint levers at the state, the corners' largest
+distances from the axes: an attached object is a part like a link) and H uses
+configuration-independent chain bounds. For a pair reported by Drake the bound is *directional*: only the displacement along
 Drake's witness normal n can close the gap, ``|n . J_p D_s|`` replaces ``|J_p D_s|``, and the
 clearance is the separation of the two shapes along n computed here from their own support
 functions (`_kernels.pair_certificates`): a lower bound on the distance whatever Drake's value.
-A pair of robot parts moves apart only by the joints between them (relative motion: the joints
-that move one part and not the other), bounded by joint levers.
+A pair of robot parts moves relative to each other only by the joints that move one and not
+the other: the same bounds over those joints alone (the rest moves both rigidly).
 
 The car on arcs (nonholonomic): each body point turns about the arc's centre, so its path
 length per step is exactly ``|dtheta| |p - c| + |slip|`` (`arc_motion`), summed over the steps.
@@ -52,6 +56,11 @@ two-fold to go unreported (Drake's narrow phase was measured within 0.5 % of the
 along its own normal on MotionBenchMaker scenes up to 0.2 m; its failures far from contact are
 over-estimates beyond the sum of the shapes' sizes). Reported pairs are verified (above), so a
 wrong Drake distance can only shorten a step.
+
+What it does not model (the dense method is used instead): joints other than revolute,
+prismatic and planar, robot or obstacle shapes other than Box, Sphere, Cylinder and Convex
+(`Unsupported`), and a single configuration. The tests check the bounds against sampled motion
+(tests/test_validate_certified.py).
 """
 
 from __future__ import annotations
