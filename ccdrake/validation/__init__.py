@@ -57,6 +57,7 @@ from __future__ import annotations
 import dataclasses
 import weakref
 
+from ccdrake.errors import ProblemError
 from ccdrake.robots import RobotModel
 from ccdrake.validation.checker import Validator
 from ccdrake.validation.paths import arc_motion
