@@ -28,11 +28,15 @@ import numpy as np
 from ccdrake.environment import FIXED, INTERPOLATED, SELF, Environment
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.convex import ConvexObject
+from ccdrake.geometry._penetration import swept_split
 from ccdrake.geometry.distance import (
+    PolytopeTable,
+    epa_penetration_batch,
     frank_wolfe_interpolated,
     gjk_distance,
     planar_penetration,
     sat_penetration,
+    sat_penetration_batch,
 )
 from ccdrake.settings import check_fields  # reliability hook
 
@@ -217,13 +221,29 @@ class CollisionModel:
         pieces = robot.pieces
         self.piece_body = np.array([p.body_index for p in pieces], dtype=np.int64)
         self.piece_vertices = _pad([p.shape.vertices for p in pieces])  # body frames
+        self.piece_nv = np.array([len(p.shape.vertices) for p in pieces], dtype=np.int64)
         self.n_pieces = len(pieces)
+        # Hulls packed for the compiled penetration kernels (pieces in their body frames).
+        self.piece_table = PolytopeTable.of([p.shape for p in pieces])
+        self.object_table = PolytopeTable.of(self.objects)
         if self.objects:
             self.object_vertices = _pad([o.vertices for o in self.objects])
             self.object_bounds = np.stack([o.bounds for o in self.objects])  # (O, 2, 3)
+            self.object_nv = np.array([len(o.vertices) for o in self.objects], dtype=np.int64)
         else:
             self.object_vertices = np.zeros((0, 1, 3))
             self.object_bounds = np.zeros((0, 2, 3))
+            self.object_nv = np.zeros(0, dtype=np.int64)
+        # Swept vertex sets (placements at q_t in slots [0, K), at q_{t+1} in [K, 2K)) gathered
+        # real vertices first: piece p's row of this table lists its nv at q_t, then its nv at
+        # q_{t+1}, then padding (the first vertex).
+        K = self.piece_vertices.shape[1]
+        sw = np.zeros((self.n_pieces, 2 * K), dtype=np.int64)
+        for i, nv in enumerate(self.piece_nv):
+            sw[i, :nv] = np.arange(nv)
+            sw[i, nv:2 * nv] = K + np.arange(nv)
+        self._swept_index = sw
+        self.n_fallback = 0  # swept pairs EPA could not measure (then Qhull + SAT), for tests
         self._axes_cache = None
         self.plane_normal = getattr(robot, "plane_normal", None)
         self._fw_cache: dict = {}  # (parent, leaf, swept, tag) -> ((T, P) row table, weights)
@@ -386,34 +406,33 @@ class CollisionModel:
         return parts
 
     def _swept_penetration_rows(self, Q, poses, sv, K, pairs, d_hat):
-        """Swept hulls that overlap a fixed object: their SAT depth, so the row stays continuous.
+        """Swept hulls that overlap a fixed object: their penetration depth, so the row stays
+        continuous.
 
-        The hull of the two placements is built only for these (rare) pairs. The gradient is
-        split between the two waypoints by how many vertices of the contact feature each pose
-        contributes, each part taken at the mean of that pose's feature vertices.
+        The hull is never built: EPA (`epa_penetration_batch`) works on the support function of
+        the two placements, all pairs in one compiled call. The gradient is split between the
+        two waypoints by how many vertices of the contact feature each pose contributes, each
+        part taken at the mean of that pose's feature vertices (`swept_split`, which counts
+        each real vertex once).
         """
         t_idx, p_idx, o_idx = pairs
         R = t_idx.size
-        dist = np.empty(R)
-        normal = np.empty((R, 3))
-        pa_t = np.empty((R, 3))
-        pa_u = np.empty((R, 3))
-        wt = np.empty(R)
-        point = np.empty((R, 3))
-        for m in range(R):  # overlaps of swept hulls are rare on a path near feasibility
-            pts = sv[t_idx[m], p_idx[m]]
-            if self.plane_normal is not None:
-                pen = planar_penetration(pts, self.objects[o_idx[m]].vertices, self.plane_normal)
-            else:
-                pen = sat_penetration(ConvexObject.from_points(pts), self.objects[o_idx[m]], np.eye(4))
-            u = pen.normal[0]
-            proj = pts @ u
-            feat = proj <= proj.min() + 1e-9 + 1e-3 * max(0.0, -pen.distance[0])
-            ft, fu = feat[:K], feat[K:]
-            wt[m] = ft.sum() / feat.sum()
-            pa_t[m] = pts[:K][ft].mean(axis=0) if ft.any() else pts[0]
-            pa_u[m] = pts[K:][fu].mean(axis=0) if fu.any() else pts[K]
-            dist[m], normal[m], point[m] = pen.distance[0], u, pen.point_a[0]
+        nv = self.piece_nv[p_idx]
+        S = sv[t_idx[:, None], p_idx[:, None], self._swept_index[p_idx]]  # (R, 2K, 3)
+        if self.plane_normal is not None:
+            dist, normal, point = self._planar_swept(S, nv, o_idx)
+        else:
+            pen, ok = epa_penetration_batch(S, self.object_vertices[o_idx], 2 * nv,
+                                            self.object_nv[o_idx], rel_tol=self.settings.gjk_rel_tol)
+            dist, normal, point = pen.distance, pen.normal, pen.point_a
+            for m in np.flatnonzero(~ok):  # EPA failed (rounding): the hull and SAT, as before
+                self.n_fallback += 1
+                pts = S[m, : 2 * nv[m]]
+                pm = sat_penetration(ConvexObject.from_points(pts), self.objects[o_idx[m]], np.eye(4))
+                dist[m], normal[m], point[m] = pm.distance[0], pm.normal[0], pm.point_a[0]
+        wt, pa_t, pa_u = np.empty(R), np.empty((R, 3)), np.empty((R, 3))
+        if R:
+            swept_split(S, nv, normal, dist, wt, pa_t, pa_u)
         bodies = self.piece_body[p_idx]
         Ja = self.jacobian_rows(Q, poses, t_idx, bodies, pa_t)
         Jb = self.jacobian_rows(Q, poses, t_idx + 1, bodies, pa_u)
@@ -421,6 +440,16 @@ class CollisionModel:
         gb = (1.0 - wt)[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
         return Contacts(t_idx, dist, np.full(R, d_hat), ga, np.full(R, FIXED), p_idx, o_idx, point, normal,
                         t_idx + 1, gb)
+
+    def _planar_swept(self, S, nv, o_idx):
+        """`planar_penetration` of swept hulls of a planar robot (per pair)."""
+        R = S.shape[0]
+        dist, normal, point = np.empty(R), np.empty((R, 3)), np.empty((R, 3))
+        for m in range(R):
+            pen = planar_penetration(S[m, : 2 * nv[m]], self.objects[o_idx[m]].vertices,
+                                     self.plane_normal)
+            dist[m], normal[m], point[m] = pen.distance[0], pen.normal[0], pen.point_a[0]
+        return dist, normal, point
 
     def _split_rows(self, Q, poses, t_idx, p_idx, o_idx, dist, normal, idx, w, sv, K, kind, d_hat):
         """Rows of swept hulls: the witness point's weight on each pose splits the gradient.
@@ -464,29 +493,29 @@ class CollisionModel:
         """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones.
 
         A is robot piece ``p_idx`` at waypoint ``t_idx``; B is the world object ``obj_idx`` or the
-        robot piece ``piece_b`` at the same waypoint. Shapes are looked up only for overlaps.
+        robot piece ``piece_b`` at the same waypoint. Every overlapping pair is measured in one
+        compiled call (`sat_penetration_batch` on the packed hulls, placed by the body poses).
         """
         res, inter = gjk_distance(va, vb, rel_tol=self.settings.gjk_rel_tol)
         dist, pa, normal, pb = res.distance, res.point_a, res.normal, res.point_b
-        pieces = self.robot.pieces
-        for m in np.flatnonzero(inter):  # overlaps are rare on a feasible path
-            X_wa = poses[t_idx[m], self.piece_body[p_idx[m]]]
-            if obj_idx is not None:  # a world-frame obstacle
-                X_wb, shape_b = np.eye(4), self.objects[obj_idx[m]]
-            else:  # a second robot piece (self-collision)
-                X_wb, shape_b = poses[t_idx[m], self.piece_body[piece_b[m]]], pieces[piece_b[m]].shape
-            if self.plane_normal is not None:  # a planar robot: depth within its plane
-                wa = va[m]
-                wb = shape_b.vertices @ X_wb[:3, :3].T + X_wb[:3, 3]
-                pen = planar_penetration(wa, wb, self.plane_normal)
-                X_wb = np.eye(4)  # results are in the world frame already
-            else:
-                pen = sat_penetration(pieces[p_idx[m]].shape, shape_b, np.linalg.solve(X_wb, X_wa))
-            R, t = X_wb[:3, :3], X_wb[:3, 3]
-            dist[m] = pen.distance[0]
-            pa[m] = R @ pen.point_a[0] + t
-            pb[m] = R @ pen.point_b[0] + t
-            normal[m] = R @ pen.normal[0]
+        m = np.flatnonzero(inter)
+        if m.size == 0:
+            return dist, pa, normal, pb
+        if self.plane_normal is not None:  # a planar robot: depth within its plane
+            for i in m:
+                pen = planar_penetration(va[i], vb[i], self.plane_normal)
+                dist[i], pa[i], pb[i], normal[i] = (pen.distance[0], pen.point_a[0], pen.point_b[0],
+                                                    pen.normal[0])
+            return dist, pa, normal, pb
+        Xa = poses[t_idx[m], self.piece_body[p_idx[m]]]
+        if obj_idx is not None:  # world-frame obstacles
+            pen = sat_penetration_batch(self.piece_table, p_idx[m], Xa, self.object_table,
+                                        obj_idx[m], np.broadcast_to(np.eye(4), Xa.shape))
+        else:  # a second robot piece (self-collision)
+            Xb = poses[t_idx[m], self.piece_body[piece_b[m]]]
+            pen = sat_penetration_batch(self.piece_table, p_idx[m], Xa, self.piece_table,
+                                        piece_b[m], Xb)
+        dist[m], pa[m], pb[m], normal[m] = pen.distance, pen.point_a, pen.point_b, pen.normal
         return dist, pa, normal, pb
 
     def jacobian_rows(self, Q, poses, t_idx, bodies, points_w):

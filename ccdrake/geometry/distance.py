@@ -12,6 +12,10 @@ vertex, which changes no support point):
 * `sat_penetration`: exact signed distance of OVERLAPPING pairs (minus the minimum translation
   distance) by the separating-axis theorem: the best axis is a face normal of A or B or the cross
   product of an edge direction of A with one of B.
+* `sat_penetration_batch` / `epa_penetration_batch`: the same depth for every overlapping pair
+  of a query in one compiled call (`ccdrake.geometry._penetration`): SAT over packed hulls
+  (`PolytopeTable`), or EPA on bare vertex sets (a swept hull, the union of two placements of
+  a piece, whose hull is never built).
 * `frank_wolfe_min`: min over x in conv(A) of a convex function g (the interpolated SDF of
   eq. (2) in the planner, Section III), by pairwise Frank-Wolfe with a secant line search. The
   duality gap ``grad g(x) . (x - s)`` is an upper bound on ``g(x) - min g`` and is returned.
@@ -30,6 +34,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ccdrake.geometry._compiled import fw_interpolated, gjk_batch
+from ccdrake.geometry._penetration import epa_batch, sat_batch
 from ccdrake.geometry.convex import ConvexObject
 
 
@@ -44,6 +49,8 @@ class PairDistance:
     simplex_a, weights : (M, 4) vertex indices into A's vertex array and their convex weights,
         so ``point_a = sum weights * va[simplex_a]`` (GJK only; None otherwise). Lets a caller
         split a witness point of a swept hull between the two poses that span it.
+    kind : (M,) which axis won a penetration query: 0 a face of A, 1 a face of B, 2 an edge
+        pair (the batched penetration kernels only; None otherwise).
     """
 
     distance: np.ndarray
@@ -53,6 +60,7 @@ class PairDistance:
     iterations: np.ndarray
     simplex_a: np.ndarray | None = None
     weights: np.ndarray | None = None
+    kind: np.ndarray | None = None
 
 
 # Sub-faces of a simplex that contain slot 0 (the newest support point): by the GJK argument the
@@ -326,6 +334,110 @@ def sat_penetration(a: ConvexObject, b: ConvexObject, X_ba: np.ndarray) -> PairD
         p_a = feat.mean(axis=0)
         p_b = p_a - best_sep * u
     return PairDistance(np.array([best_sep]), p_a[None], p_b[None], u[None], np.array([0]))
+
+
+def _edge_planes(obj: ConvexObject) -> np.ndarray:
+    """(E, 2) the two planes of each true edge: the hull's own adjacency when it has one, else
+    the two planes that both endpoints lie on most closely."""
+    if obj.edge_planes is not None and obj.edge_planes.shape == (obj.edges.shape[0], 2):
+        return np.asarray(obj.edge_planes, dtype=np.int64)
+    res = np.abs(obj.vertices @ obj.normals.T - obj.offsets)  # (V, P)
+    worst = np.maximum(res[obj.edges[:, 0]], res[obj.edges[:, 1]])  # (E, P)
+    return np.argsort(worst, axis=1)[:, :2].astype(np.int64)
+
+
+@dataclass(frozen=True, eq=False)
+class PolytopeTable:
+    """Convex polytopes packed for the compiled penetration kernels, each in its own frame.
+
+    vertices (N, K, 3) and n_vertices (N,); normals (N, F, 3) unit outward plane normals with
+    hi / lo (N, F) the largest / smallest vertex projection on each (hi is the offset);
+    n_planes (N,); edges (N, E, 2) true edges (vertex pairs) with edge_planes (N, E, 2) their
+    two planes and n_edges (N,). Padding repeats the first entry; kernels read the counts.
+    """
+
+    vertices: np.ndarray
+    n_vertices: np.ndarray
+    normals: np.ndarray
+    hi: np.ndarray
+    lo: np.ndarray
+    n_planes: np.ndarray
+    edges: np.ndarray
+    edge_planes: np.ndarray
+    n_edges: np.ndarray
+
+    @classmethod
+    def of(cls, objects) -> PolytopeTable:
+        objs = list(objects)
+        n = max(len(objs), 1)
+        K = max([len(o.vertices) for o in objs] + [1])
+        F = max([len(o.normals) for o in objs] + [1])
+        E = max([len(o.edges) for o in objs] + [1])
+        V = np.zeros((n, K, 3))
+        N = np.zeros((n, F, 3))
+        hi = np.zeros((n, F))
+        lo = np.zeros((n, F))
+        ed = np.zeros((n, E, 2), np.int64)
+        ep = np.zeros((n, E, 2), np.int64)
+        nv, nf, ne = (np.zeros(n, np.int64) for _ in range(3))
+        for i, o in enumerate(objs):
+            k, f, e = len(o.vertices), len(o.normals), len(o.edges)
+            V[i, :k], V[i, k:] = o.vertices, o.vertices[0]
+            proj = o.vertices @ o.normals.T
+            N[i, :f], hi[i, :f], lo[i, :f] = o.normals, proj.max(axis=0), proj.min(axis=0)
+            ed[i, :e], ep[i, :e] = o.edges, _edge_planes(o)
+            nv[i], nf[i], ne[i] = k, f, e
+        return cls(V, nv, N, hi, lo, nf, ed, ep, ne)
+
+    def _arrays(self):
+        return (self.vertices, self.n_vertices, self.normals, self.hi, self.lo, self.edges,
+                self.edge_planes, self.n_edges, self.n_planes)
+
+
+def sat_penetration_batch(table_a: PolytopeTable, ia, Xa, table_b: PolytopeTable, ib,
+                          Xb) -> PairDistance:
+    """`sat_penetration` of M overlapping pairs in one compiled call, world frame.
+
+    Pair m is polytope ``ia[m]`` of ``table_a`` placed by ``Xa[m]`` (4, 4) against ``ib[m]`` of
+    ``table_b`` placed by ``Xb[m]``. Same candidate axes and witnesses as `sat_penetration`;
+    edge pairs are pre-selected by the Gauss-map test (only pairs whose cross product can be a
+    face normal of A - B are measured), which leaves the maximum unchanged. Where several axes
+    attain the maximum to rounding (faces lying on faces), the first in `sat_penetration`'s
+    order wins, as there. ``kind`` says which axis won (0 a face of A, 1 of B, 2 edges).
+    """
+    ia = np.ascontiguousarray(ia, dtype=np.int64)
+    ib = np.ascontiguousarray(ib, dtype=np.int64)
+    Xa = np.ascontiguousarray(Xa, dtype=float).reshape(-1, 4, 4)
+    Xb = np.ascontiguousarray(Xb, dtype=float).reshape(-1, 4, 4)
+    m = ia.shape[0]
+    dist, pa, pb, nrm = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    kind = np.zeros(m, np.int64)
+    if m:
+        sat_batch(*table_a._arrays(), *table_b._arrays(), ia, ib, Xa, Xb, dist, pa, pb, nrm, kind)
+    return PairDistance(dist, pa, pb, nrm, np.zeros(m, np.int64), kind=kind)
+
+
+def epa_penetration_batch(va, vb, n_a=None, n_b=None, *, rel_tol: float = 1e-10):
+    """Penetration depth of M overlapping pairs of bare vertex sets by EPA, one compiled call.
+
+    va (M, Ka, 3), vb (M, Kb, 3) world-frame vertices; n_a, n_b (M,) how many of each row are
+    real (default all; the rest may be anything, e.g. padding). For polytopes EPA ends on a face
+    of the Minkowski difference A - B, so depth and normal are exact to rounding; witnesses
+    follow `sat_penetration`'s rules (see `ccdrake.geometry._penetration.epa_batch`). Returns
+    (PairDistance, ok) with ``ok`` (M,) False where EPA failed (the pair is separated after
+    all, or numerical trouble; its row is zero): measure those another way.
+    """
+    va = np.ascontiguousarray(va, dtype=float)
+    vb = np.ascontiguousarray(vb, dtype=float)
+    m = va.shape[0]
+    na = np.full(m, va.shape[1], np.int64) if n_a is None else np.ascontiguousarray(n_a, np.int64)
+    nb = np.full(m, vb.shape[1], np.int64) if n_b is None else np.ascontiguousarray(n_b, np.int64)
+    dist, pa, pb, nrm = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    kind = np.zeros(m, np.int64)
+    status = np.zeros(m, np.int64)
+    if m:
+        epa_batch(va, na, vb, nb, float(rel_tol), dist, pa, pb, nrm, kind, status)
+    return PairDistance(dist, pa, pb, nrm, status, kind=kind), status == 0
 
 
 def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDistance:

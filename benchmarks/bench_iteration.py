@@ -1,0 +1,164 @@
+"""Collision work per SQP iteration (issue 16, "a compiled iteration"): run by hand.
+
+    python benchmarks/bench_iteration.py [--problems box_panda/0001,teh3] [--mbm-all]
+        [--baseline REV] [--queries N] [--reps 3]
+
+For each problem the planner runs with default settings while every `CollisionModel.query`
+it makes is recorded (configurations and arguments). The recorded queries are then replayed,
+in order and interleaved, on a fresh model of this tree and on one of the baseline revision
+(its ccdrake/collision.py loaded from git, against this tree's geometry kernels), so both
+timings come from one run on the same machine state. Printed per problem: the median time
+per query of each, their ratio, the straight-line query (the first with T > 1) of each, and
+the largest difference of the rows (values and gradients) between the two.
+
+``--mbm-all`` adds every MotionBenchMaker problem of ../shared (their straight-line queries:
+the first ``--queries`` queries of each plan only, the plan is cut there). Problem names:
+``<family>_panda/<NNNN>`` or ``teh<seed>`` (tool-extraction-hard).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ccdrake import collision as C
+from ccdrake.planner import PlanSettings, plan
+from ccdrake.result import machine_info
+from ccdrake.scenes.moveit import load_motionbenchmaker
+from ccdrake.scenes.registry import generate
+
+ROOT = Path(__file__).resolve().parents[1]
+MBM = ROOT.parents[0] / "shared" / "benchmarks" / "motionbenchmaker" / "panda"
+DEFAULT = "box_panda/0001,bookshelf_thin_panda/0007,table_under_pick_panda/0001,teh3"
+
+
+class _Enough(Exception):
+    pass
+
+
+def load_scene(name: str):
+    if name.startswith("teh"):
+        return generate("tool-extraction-hard", seed=int(name[3:]))
+    fam = name.split("/")[0]
+    return dict(load_motionbenchmaker(str(MBM), family=fam))[name]
+
+
+def record(scene, max_queries: int | None = None):
+    """(model, [(Q, d_hat, kwargs)]) of the queries of one plan (the main model's only),
+    the plan cut after ``max_queries`` queries with T > 1 when given."""
+    calls = []
+    orig = C.CollisionModel.query
+
+    def rec(self, Q, d_hat, **kw):
+        calls.append((self, np.array(Q, dtype=float, copy=True), d_hat, dict(kw)))
+        out = orig(self, Q, d_hat, **kw)
+        if max_queries is not None and sum(np.atleast_2d(c[1]).shape[0] > 1 for c in calls) >= max_queries:
+            raise _Enough
+        return out
+
+    C.CollisionModel.query = rec
+    try:
+        result = plan(scene, PlanSettings(time_limit=60))
+    except _Enough:
+        result = None
+    finally:
+        C.CollisionModel.query = orig
+    model = max({id(c[0]): c[0] for c in calls}.values(), key=lambda m: sum(c[0] is m for c in calls))
+    return model, [(Q, d, kw) for m, Q, d, kw in calls if m is model], result
+
+
+def load_baseline(rev: str):
+    """ccdrake/collision.py of git revision ``rev`` as a module (this tree's other modules)."""
+    src = subprocess.run(["git", "-C", str(ROOT), "show", f"{rev}:ccdrake/collision.py"],
+                         check=True, capture_output=True, text=True).stdout
+    path = Path(tempfile.mkdtemp()) / "collision_baseline.py"
+    path.write_text(src)
+    spec = importlib.util.spec_from_file_location("ccdrake._collision_baseline", path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod  # dataclasses look their module up
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _diff(a, b) -> float:
+    """Largest difference of values and gradients of two row sets (inf if they differ in
+    count)."""
+    if len(a) != len(b):
+        return np.inf
+    if len(a) == 0:
+        return 0.0
+    return float(max(np.abs(a.value - b.value).max(), np.abs(a.grad - b.grad).max(),
+                     np.abs(a.grad_b - b.grad_b).max()))
+
+
+def replay(model, calls, base_mod, reps: int):
+    """Per query: (baseline s, ours s, row difference, T)."""
+    robot, objects, st = model.robot, model.objects, model.settings
+    ours = C.CollisionModel(robot, objects, st)
+    base = base_mod.CollisionModel(robot, objects, st)
+    out = []
+    for Q, d, kw in calls:
+        tb, to = [], []
+        for r in range(reps):  # the Frank-Wolfe warm starts see the same sequence in both
+            t = time.perf_counter()
+            cb = base.query(Q, d, **kw)
+            tb.append(time.perf_counter() - t)
+            t = time.perf_counter()
+            co = ours.query(Q, d, **kw)
+            to.append(time.perf_counter() - t)
+        out.append((min(tb), min(to), _diff(cb, co), Q.shape[0]))
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--problems", default=DEFAULT)
+    ap.add_argument("--mbm-all", action="store_true")
+    ap.add_argument("--baseline", default="2d6a623")
+    ap.add_argument("--queries", type=int, default=3, help="queries per plan with --mbm-all")
+    ap.add_argument("--reps", type=int, default=3, help="runs of each query (the fastest counts)")
+    args = ap.parse_args(argv)
+    base_mod = load_baseline(args.baseline)
+    names = [(n, None) for n in args.problems.split(",") if n]
+    if args.mbm_all:
+        names += [(n, args.queries) for n, _ in load_motionbenchmaker(str(MBM))]
+    host = machine_info()
+    print(f"machine: {host['cpu']}, {host['cores']} cores; baseline {args.baseline}; "
+          f"fastest of {args.reps} per query")
+    print("| problem | queries | baseline median (ms) | ours median (ms) | ratio | straight line: "
+          "baseline / ours (ms) | max row diff |")
+    print("|---|---|---|---|---|---|---|")
+    all_b, all_o, sl_b, sl_o = [], [], [], []
+    for name, limit in names:
+        model, calls, _ = record(load_scene(name), limit)
+        rows = replay(model, calls, base_mod, args.reps)
+        big = [r for r in rows if r[3] > 1]
+        if not big:
+            continue
+        mb = statistics.median(r[0] for r in big)
+        mo = statistics.median(r[1] for r in big)
+        all_b += [r[0] for r in big]
+        all_o += [r[1] for r in big]
+        sl_b.append(big[0][0])
+        sl_o.append(big[0][1])
+        diff = max(r[2] for r in rows)
+        print(f"| {name} | {len(big)} | {mb * 1e3:.1f} | {mo * 1e3:.1f} | {mb / mo:.1f} | "
+              f"{big[0][0] * 1e3:.1f} / {big[0][1] * 1e3:.1f} | {diff:.1e} |", flush=True)
+    if all_b:
+        print(f"all queries: baseline median {statistics.median(all_b) * 1e3:.1f} ms, ours "
+              f"{statistics.median(all_o) * 1e3:.1f} ms; straight lines: baseline median "
+              f"{statistics.median(sl_b) * 1e3:.1f} ms, ours {statistics.median(sl_o) * 1e3:.1f} ms, "
+              f"max {max(sl_o) * 1e3:.1f} ms")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
