@@ -162,3 +162,43 @@ def test_support_plane_rows_bound_the_pair_distance(setup):
     i = 3
     pB = poses[t[i], b[i], :3, :3].T @ (extra.point[i] - poses[t[i], b[i], :3, 3])
     np.testing.assert_allclose(J[i], robot.point_jacobians(Q[t[i]], [b[i]], pB[None])[0], atol=1e-12)
+
+
+def test_overlapping_rows_match_per_pair_sat_on_hulls(setup):
+    """Waypoint, self-collision and swept-hull rows of overlapping pairs (measured by the
+    batched compiled kernels) against `sat_penetration` per pair (swept: on the Qhull hull of
+    the two placements)."""
+    from ccdrake.geometry import ConvexObject
+    from ccdrake.geometry.distance import sat_penetration
+
+    scene, robot, objects = setup
+    cm = CollisionModel(robot, objects, CollisionSettings(contact_vertices=0))
+    rng = np.random.default_rng(7)
+    Q = np.clip(Q_READY + np.cumsum(rng.normal(size=(24, 7)) * 0.12, axis=0), robot.lower, robot.upper)
+    c = cm.query(Q, 0.01, segments=True)
+    poses = robot.body_poses(Q)
+    pieces = robot.pieces
+    n_way = n_self = n_seg = 0
+    for i in np.flatnonzero(c.value < 0):
+        t, p, o = c.waypoint[i], c.piece[i], c.other[i]
+        Xa = poses[t, pieces[p].body_index]
+        if c.waypoint_b[i] < 0 and c.kind[i] == FIXED:
+            pen = sat_penetration(pieces[p].shape, objects[o], Xa)
+            n_way += 1
+        elif c.waypoint_b[i] < 0 and c.kind[i] == SELF:
+            Xb = poses[t, pieces[o].body_index]
+            pen = sat_penetration(pieces[p].shape, pieces[o].shape, np.linalg.solve(Xb, Xa))
+            pen.normal[0] = Xb[:3, :3] @ pen.normal[0]
+            n_self += 1
+        elif c.kind[i] == FIXED:  # a swept hull between t and t + 1
+            X2 = poses[t + 1, pieces[p].body_index]
+            v = pieces[p].shape.vertices
+            pts = np.concatenate([v @ Xa[:3, :3].T + Xa[:3, 3], v @ X2[:3, :3].T + X2[:3, 3]])
+            pen = sat_penetration(ConvexObject.from_points(pts), objects[o], np.eye(4))
+            n_seg += 1
+        else:
+            continue
+        assert c.value[i] == pytest.approx(pen.distance[0], abs=1e-12)
+        np.testing.assert_allclose(c.normal[i], pen.normal[0], atol=1e-9)
+    assert n_way > 5 and n_self > 5 and n_seg > 5, (n_way, n_self, n_seg)
+    assert cm.n_fallback == 0
