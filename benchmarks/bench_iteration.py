@@ -9,7 +9,8 @@ in order and interleaved, on a fresh model of this tree and on one of the baseli
 (its ccdrake/collision.py loaded from git, against this tree's geometry kernels), so both
 timings come from one run on the same machine state. Printed per problem: the median time
 per query of each, their ratio, the straight-line query (the first with T > 1) of each, and
-the largest difference of the rows (values and gradients) between the two.
+the largest difference between the two of the binding row (value, gradient) of each
+constrained pair, and how many pairs only one of them constrains.
 
 ``--mbm-all`` adds every MotionBenchMaker problem of ../shared (their straight-line queries:
 the first ``--queries`` queries of each plan only, the plan is cut there). Problem names:
@@ -88,33 +89,46 @@ def load_baseline(rev: str):
     return mod
 
 
-def _diff(a, b) -> float:
-    """Largest difference of values and gradients of two row sets (inf if they differ in
-    count)."""
-    if len(a) != len(b):
-        return np.inf
-    if len(a) == 0:
-        return 0.0
-    return float(max(np.abs(a.value - b.value).max(), np.abs(a.grad - b.grad).max(),
-                     np.abs(a.grad_b - b.grad_b).max()))
+def _binding(c) -> dict:
+    """Per constrained pair (kind, waypoint, waypoint_b, piece, other): its binding row (the
+    smallest value), as (value, gradient wrt both waypoints)."""
+    out = {}
+    order = np.argsort(c.value, kind="stable")
+    for i in order[::-1]:
+        key = (int(c.kind[i]), int(c.waypoint[i]), int(c.waypoint_b[i]), int(c.piece[i]), int(c.other[i]))
+        out[key] = (c.value[i], np.concatenate([c.grad[i], c.grad_b[i]]))
+    return out
+
+
+def _diff(a, b) -> tuple[float, float, int]:
+    """(largest value difference, largest gradient difference) of the binding rows of the
+    pairs both row sets constrain, and how many pairs only one of them has."""
+    ka, kb = _binding(a), _binding(b)
+    common = ka.keys() & kb.keys()
+    dv = max((abs(ka[k][0] - kb[k][0]) for k in common), default=0.0)
+    dg = max((np.abs(ka[k][1] - kb[k][1]).max() for k in common), default=0.0)
+    return float(dv), float(dg), len(ka.keys() ^ kb.keys())
 
 
 def replay(model, calls, base_mod, reps: int):
-    """Per query: (baseline s, ours s, row difference, T)."""
+    """Per query: (baseline s, ours s, row difference, T, baseline wall s, ours wall s); times
+    are process (CPU) times, which other jobs on a shared machine disturb less than wall time."""
     robot, objects, st = model.robot, model.objects, model.settings
     ours = C.CollisionModel(robot, objects, st)
     base = base_mod.CollisionModel(robot, objects, st)
     out = []
     for Q, d, kw in calls:
-        tb, to = [], []
+        tb, to, wb, wo = [], [], [], []
         for r in range(reps):  # the Frank-Wolfe warm starts see the same sequence in both
-            t = time.perf_counter()
+            t, w = time.process_time(), time.perf_counter()
             cb = base.query(Q, d, **kw)
-            tb.append(time.perf_counter() - t)
-            t = time.perf_counter()
+            tb.append(time.process_time() - t)
+            wb.append(time.perf_counter() - w)
+            t, w = time.process_time(), time.perf_counter()
             co = ours.query(Q, d, **kw)
-            to.append(time.perf_counter() - t)
-        out.append((min(tb), min(to), _diff(cb, co), Q.shape[0]))
+            to.append(time.process_time() - t)
+            wo.append(time.perf_counter() - w)
+        out.append((min(tb), min(to), _diff(cb, co), Q.shape[0], min(wb), min(wo)))
     return out
 
 
@@ -132,10 +146,10 @@ def main(argv=None) -> int:
         names += [(n, args.queries) for n, _ in load_motionbenchmaker(str(MBM))]
     host = machine_info()
     print(f"machine: {host['cpu']}, {host['cores']} cores; baseline {args.baseline}; "
-          f"fastest of {args.reps} per query")
-    print("| problem | queries | baseline median (ms) | ours median (ms) | ratio | straight line: "
-          "baseline / ours (ms) | max row diff |")
-    print("|---|---|---|---|---|---|---|")
+          f"fastest of {args.reps} per query; CPU (process) time, wall-time ratio in brackets")
+    print("| problem | queries | baseline median (ms) | ours median (ms) | ratio (wall) | straight line: "
+          "baseline / ours (ms) | max value / gradient diff | pairs in one only |")
+    print("|---|---|---|---|---|---|---|---|")
     all_b, all_o, sl_b, sl_o = [], [], [], []
     for name, limit in names:
         model, calls, _ = record(load_scene(name), limit)
@@ -145,13 +159,17 @@ def main(argv=None) -> int:
             continue
         mb = statistics.median(r[0] for r in big)
         mo = statistics.median(r[1] for r in big)
+        wr = statistics.median(r[4] for r in big) / statistics.median(r[5] for r in big)
         all_b += [r[0] for r in big]
         all_o += [r[1] for r in big]
         sl_b.append(big[0][0])
         sl_o.append(big[0][1])
-        diff = max(r[2] for r in rows)
-        print(f"| {name} | {len(big)} | {mb * 1e3:.1f} | {mo * 1e3:.1f} | {mb / mo:.1f} | "
-              f"{big[0][0] * 1e3:.1f} / {big[0][1] * 1e3:.1f} | {diff:.1e} |", flush=True)
+        dv = max(r[2][0] for r in rows)
+        dg = max(r[2][1] for r in rows)
+        only = sum(r[2][2] for r in rows)
+        print(f"| {name} | {len(big)} | {mb * 1e3:.1f} | {mo * 1e3:.1f} | {mb / mo:.1f} ({wr:.1f}) | "
+              f"{big[0][0] * 1e3:.1f} / {big[0][1] * 1e3:.1f} | {dv:.1e} / {dg:.1e} | {only} |",
+              flush=True)
     if all_b:
         print(f"all queries: baseline median {statistics.median(all_b) * 1e3:.1f} ms, ours "
               f"{statistics.median(all_o) * 1e3:.1f} ms; straight lines: baseline median "

@@ -29,11 +29,13 @@ from ccdrake.environment import FIXED, INTERPOLATED, SELF, Environment
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.convex import ConvexObject
 from ccdrake.geometry._penetration import swept_split
+from ccdrake.geometry._query import place_pieces, support_rows
 from ccdrake.geometry.distance import (
     PolytopeTable,
     epa_penetration_batch,
     frank_wolfe_interpolated,
     gjk_distance,
+    gjk_distance_indexed,
     planar_penetration,
     sat_penetration,
     sat_penetration_batch,
@@ -245,6 +247,13 @@ class CollisionModel:
         self._swept_index = sw
         self.n_fallback = 0  # swept pairs EPA could not measure (then Qhull + SAT), for tests
         self._axes_cache = None
+        self._kin: dict = {}  # Q bytes -> (axes, origins) from the compiled chain (last few)
+        try:  # compiled forward kinematics, checked against Drake (None: Drake's, per waypoint)
+            from ccdrake.robots.chain import KinematicChain
+
+            self.chain = KinematicChain.of(robot)
+        except AttributeError:  # a robot without a Drake plant
+            self.chain = None
         self.plane_normal = getattr(robot, "plane_normal", None)
         self._fw_cache: dict = {}  # (parent, leaf, swept, tag) -> ((T, P) row table, weights)
         self.everything = Environment.everything(len(self.objects))
@@ -252,11 +261,54 @@ class CollisionModel:
     # ------------------------------------------------------------------ queries
     def place(self, Q: np.ndarray):
         """Body poses (T, B, 4, 4) and world piece vertices (T, P, K, 3) for configurations Q."""
-        poses = self.robot.body_poses(Q)
-        X = poses[:, self.piece_body]  # (T, P, 4, 4)
-        verts = np.matmul(self.piece_vertices[None], np.swapaxes(X[:, :, :3, :3], 2, 3))
-        verts += X[:, :, None, :3, 3]
+        poses, verts, _, _ = self._place(Q)
         return poses, verts
+
+    def _place(self, Q: np.ndarray):
+        """Poses, piece vertices and their bounds lo, hi (T, P, 3), in one compiled call after
+        the forward kinematics (compiled too when the chain is known; its joint axes are kept
+        for the gradients of rows at these configurations)."""
+        Q = np.ascontiguousarray(np.atleast_2d(Q), dtype=float)
+        if self.chain is not None:
+            poses, ax, org = self.chain.poses(Q, axes=True)
+            if len(self._kin) >= 4:
+                self._kin.pop(next(iter(self._kin)))
+            self._kin[(Q.shape, Q.tobytes())] = (ax, org)
+        else:
+            poses = self.robot.body_poses(Q)
+        T, (P, K) = Q.shape[0], self.piece_vertices.shape[:2]
+        verts, lo, hi = np.empty((T, P, K, 3)), np.empty((T, P, 3)), np.empty((T, P, 3))
+        place_pieces(np.ascontiguousarray(poses), self.piece_body, self.piece_vertices,
+                     self.piece_nv, verts, lo, hi)
+        return poses, verts, lo, hi
+
+    def _grad(self, Q, poses, t_idx, bodies, points, normal, scale=None) -> np.ndarray:
+        """Gradient rows ``scale * normal^T J_p(q_t)`` (R, n) of world points on bodies at the
+        waypoints t_idx of Q (the envelope theorem), compiled when the chain is known."""
+        if self.chain is not None:
+            Q = np.ascontiguousarray(np.atleast_2d(Q), dtype=float)
+            kin = self._kin.get((Q.shape, Q.tobytes()))
+            if kin is None:
+                self._place(Q)
+                kin = self._kin[(Q.shape, Q.tobytes())]
+            return self.chain.gradients(kin[0], kin[1], t_idx, bodies, points, normal, scale)
+        J = self.jacobian_rows(Q, poses, t_idx, bodies, points)
+        g = np.einsum("rj,rjn->rn", normal, J)
+        return g if scale is None else scale[:, None] * g
+
+    def _support(self, verts, t_idx, p_idx, normal, point, k, band, swept=False):
+        """Support-plane rows (`_support_vertices` over the real vertices of each piece, or of
+        its swept hull with ``swept``): (pair, vertex, s) triples, compiled."""
+        R = t_idx.shape[0]
+        if k <= 0 or R == 0:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)
+        cap = R * k
+        r, v, hs = np.empty(cap, np.int64), np.empty(cap, np.int64), np.empty(cap)
+        c = support_rows(verts, np.ascontiguousarray(t_idx, dtype=np.int64),
+                         np.ascontiguousarray(p_idx, dtype=np.int64), self.piece_nv, bool(swept),
+                         np.ascontiguousarray(normal, dtype=float),
+                         np.ascontiguousarray(point, dtype=float), int(k), float(band), r, v, hs)
+        return r[:c], v[:c], hs[:c]
 
     def query(self, Q, d_hat: float, *, env: Environment | None = None, ramp=None,
               arc_margin: bool = False, bulge=None, margin: float | None = None,
@@ -285,17 +337,20 @@ class CollisionModel:
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
         margin = self.settings.margin if margin is None else float(margin)
         reach = d_hat + margin
-        poses, verts = self.place(Q)
-        box = _box(verts)
+        poses, verts, lo, hi = self._place(Q)
+        box = (lo, hi)
         sagitta = None
+        mid = None  # the halfway configurations, placed once for the sagitta and the segments
+        if segments and Q.shape[0] > 1 and (arc_margin or env.pairs or self.settings.self_collision):
+            Qm = 0.5 * (Q[:-1] + Q[1:])
+            mid = (Qm, *self._place(Qm))
         if arc_margin and segments and Q.shape[0] > 1:
-            _, verts_m = self.place(0.5 * (Q[:-1] + Q[1:]))
-            dev = verts_m - 0.5 * (verts[:-1] + verts[1:])
+            dev = mid[2] - 0.5 * (verts[:-1] + verts[1:])
             sagitta = np.sqrt(np.einsum("tpkj,tpkj->tpk", dev, dev).max(axis=2))  # (T-1, P)
         tm = {"fk": time.perf_counter() - t0}
         parts = self._all_rows(Q, poses, verts, d_hat, reach, tm, env, box=box)
         if segments and Q.shape[0] > 1:
-            parts += self._segment_rows(Q, poses, verts, d_hat, reach, tm, env, box=box)
+            parts += self._segment_rows(Q, poses, verts, d_hat, reach, tm, env, box=box, mid=mid)
         out = Contacts.concatenate([p for p in parts if p is not None], self.robot.n_dof)
         frac = np.ones(Q.shape[0]) if ramp is None else np.asarray(ramp, dtype=float)
         a, b = out.waypoint, out.waypoint_b
@@ -350,42 +405,41 @@ class CollisionModel:
             t_idx, p_idx, o_idx = only
         if t_idx.size == 0:
             return None
-        res = self._polytope_pairs(verts[t_idx, p_idx], self.object_vertices[o_idx], poses, t_idx, p_idx,
-                                   obj_idx=o_idx)
+        res = self._polytope_pairs(verts, poses, t_idx, p_idx, obj_idx=o_idx)
         keep = res[0] <= reach
         return self._rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep], res, keep,
                           FIXED, np.full(int(keep.sum()), d_hat), verts=verts)
 
-    def _segment_rows(self, Q, poses, verts, d_hat, reach, tm, env, box=None):
+    def _segment_rows(self, Q, poses, verts, d_hat, reach, tm, env, box=None, mid=None):
         """Rows between waypoints t and t + 1 (see `query`)."""
         parts = []
         t0 = time.perf_counter()
         K = verts.shape[2]
-        sv = np.concatenate([verts[:-1], verts[1:]], axis=2)  # (T-1, P, 2K, 3)
         wlo, whi = _box(verts) if box is None else box
         lo, hi = np.minimum(wlo[:-1], wlo[1:]), np.maximum(whi[:-1], whi[1:])
-        mid = None
         fallback = None
         fixed = env.fixed_array
         if fixed.size:
             t_idx, p_idx, o_idx = self._near_fixed(lo, hi, reach, fixed)
             if t_idx.size:
-                res, inter = gjk_distance(sv[t_idx, p_idx], self.object_vertices[o_idx],
-                                          rel_tol=self.settings.gjk_rel_tol)
+                res, inter = gjk_distance_indexed(
+                    verts, t_idx, p_idx, self.piece_nv, self.object_vertices[None],
+                    np.zeros_like(t_idx), o_idx, self.object_nv, swept=True,
+                    rel_tol=self.settings.gjk_rel_tol)
                 keep = ~inter & (res.distance <= reach)
                 parts.append(self._split_rows(Q, poses, t_idx[keep], p_idx[keep], o_idx[keep],
                                               res.distance[keep], res.normal[keep], res.simplex_a[keep],
-                                              res.weights[keep], sv[t_idx[keep], p_idx[keep]], K,
-                                              FIXED, d_hat))
+                                              res.weights[keep], verts, FIXED, d_hat))
                 if np.any(inter):
                     fallback = (t_idx[inter], p_idx[inter], o_idx[inter])
         t1 = time.perf_counter()
         tm["fixed"] = tm.get("fixed", 0.0) + t1 - t0
         midpoint = self.settings.interpolated_between == "midpoint"
         if env.pairs or self.settings.self_collision:
-            Qm = 0.5 * (Q[:-1] + Q[1:])
-            poses_m, verts_m = self.place(Qm)
-            lo_m, hi_m = _box(verts_m)
+            if mid is None:
+                Qm = 0.5 * (Q[:-1] + Q[1:])
+                mid = (Qm, *self._place(Qm))
+            Qm, poses_m, verts_m, lo_m, hi_m = mid
         n = self.robot.n_dof
         for (parent, leaf), a in zip(env.pairs, env.alphas):
             if midpoint:
@@ -393,19 +447,20 @@ class CollisionModel:
                                                env.shaping, reach, tag="mid")
                 parts.append(None if rows is None else rows.as_segment(n))
             else:
-                parts.append(self._interpolated_rows(Q, poses, sv, lo, hi, parent, leaf, a,
+                parts.append(self._interpolated_rows(Q, poses, verts, lo, hi, parent, leaf, a,
                                                      env.shaping, reach, swept=K))
         t2 = time.perf_counter()
         tm["interpolated"] = tm.get("interpolated", 0.0) + t2 - t1
         if fallback is not None:
-            parts.append(self._swept_penetration_rows(Q, poses, sv, K, fallback, d_hat))
+            parts.append(self._swept_penetration_rows(Q, poses, verts, fallback, d_hat))
         if self.settings.self_collision and len(self.robot.self_pairs):
-            mid = self._all_rows(Qm, poses_m, verts_m, d_hat, reach, {}, env, self_only=True)
+            mid = self._all_rows(Qm, poses_m, verts_m, d_hat, reach, {}, env, self_only=True,
+                                 box=(lo_m, hi_m))
             parts += [m.as_segment(n) for m in mid if m is not None]
         tm["segments"] = time.perf_counter() - t0
         return parts
 
-    def _swept_penetration_rows(self, Q, poses, sv, K, pairs, d_hat):
+    def _swept_penetration_rows(self, Q, poses, verts, pairs, d_hat):
         """Swept hulls that overlap a fixed object: their penetration depth, so the row stays
         continuous.
 
@@ -418,7 +473,9 @@ class CollisionModel:
         t_idx, p_idx, o_idx = pairs
         R = t_idx.size
         nv = self.piece_nv[p_idx]
-        S = sv[t_idx[:, None], p_idx[:, None], self._swept_index[p_idx]]  # (R, 2K, 3)
+        K = verts.shape[2]
+        idx = self._swept_index[p_idx]  # (R, 2K): real vertices at q_t, then at q_{t+1}
+        S = verts[t_idx[:, None] + (idx >= K), p_idx[:, None], idx % K]  # (R, 2K, 3)
         if self.plane_normal is not None:
             dist, normal, point = self._planar_swept(S, nv, o_idx)
         else:
@@ -434,10 +491,8 @@ class CollisionModel:
         if R:
             swept_split(S, nv, normal, dist, wt, pa_t, pa_u)
         bodies = self.piece_body[p_idx]
-        Ja = self.jacobian_rows(Q, poses, t_idx, bodies, pa_t)
-        Jb = self.jacobian_rows(Q, poses, t_idx + 1, bodies, pa_u)
-        ga = wt[:, None] * np.einsum("rj,rjn->rn", normal, Ja)
-        gb = (1.0 - wt)[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
+        ga = self._grad(Q, poses, t_idx, bodies, pa_t, normal, wt)
+        gb = self._grad(Q, poses, t_idx + 1, bodies, pa_u, normal, 1.0 - wt)
         return Contacts(t_idx, dist, np.full(R, d_hat), ga, np.full(R, FIXED), p_idx, o_idx, point, normal,
                         t_idx + 1, gb)
 
@@ -451,59 +506,65 @@ class CollisionModel:
             dist[m], normal[m], point[m] = pen.distance[0], pen.normal[0], pen.point_a[0]
         return dist, normal, point
 
-    def _split_rows(self, Q, poses, t_idx, p_idx, o_idx, dist, normal, idx, w, sv, K, kind, d_hat):
+    def _split_rows(self, Q, poses, t_idx, p_idx, o_idx, dist, normal, idx, w, verts, kind, d_hat):
         """Rows of swept hulls: the witness point's weight on each pose splits the gradient.
 
         As in `_rows`, up to ``contact_vertices`` hull vertices within ``contact_band`` of the
         support plane get their own rows; each such vertex belongs to one pose, so its row
-        touches one waypoint.
+        touches one waypoint. ``idx`` (R, 4) index the swept vertex sets (vertex i of the piece
+        at q_t is i, at q_{t+1} K + i), ``w`` are the witness weights on them.
         """
         if t_idx.size == 0:
             return None
         R = t_idx.size
-        r = np.arange(R)[:, None]
-        pts = sv[r, idx]  # (R, 4, 3)
+        K = verts.shape[2]
         on_a = idx < K
+        pts = verts[t_idx[:, None] + (~on_a), p_idx[:, None], np.where(on_a, idx, idx - K)]  # (R, 4, 3)
         wa = np.where(on_a, w, 0.0)
         wb = np.where(on_a, 0.0, w)
         sa, sb = wa.sum(axis=1), wb.sum(axis=1)
         pa = np.einsum("rk,rkj->rj", wa, pts) / np.maximum(sa, 1e-300)[:, None]
         pb = np.einsum("rk,rkj->rj", wb, pts) / np.maximum(sb, 1e-300)[:, None]
         bodies = self.piece_body[p_idx]
-        Ja = self.jacobian_rows(Q, poses, t_idx, bodies, pa)
-        Jb = self.jacobian_rows(Q, poses, t_idx + 1, bodies, pb)
-        ga = sa[:, None] * np.einsum("rj,rjn->rn", normal, Ja)
-        gb = sb[:, None] * np.einsum("rj,rjn->rn", normal, Jb)
+        ga = self._grad(Q, poses, t_idx, bodies, pa, normal, sa)
+        gb = self._grad(Q, poses, t_idx + 1, bodies, pb, normal, sb)
         point = sa[:, None] * pa + sb[:, None] * pb
         thr_v = 0.0  # set by `query` (Environment.thresholds)
         out = [Contacts(t_idx, dist, np.full(R, thr_v), ga, np.full(R, kind), p_idx, o_idx, point, normal,
                         t_idx + 1, gb)]
         st = self.settings
-        rr, vi, hs = _support_vertices(sv, normal, point, 2 * st.contact_vertices, st.contact_band)
+        rr, vi, hs = self._support(verts, t_idx, p_idx, normal, point, 2 * st.contact_vertices,
+                                   st.contact_band, swept=True)
         if rr.size:
             tw = t_idx[rr] + (vi >= K)  # each hull vertex belongs to one of the two poses
-            v = sv[rr, vi]
-            J = self.jacobian_rows(Q, poses, tw, bodies[rr], v)
-            g = np.einsum("rj,rjn->rn", normal[rr], J)
+            v = verts[tw, p_idx[rr], vi % K]
+            g = self._grad(Q, poses, tw, bodies[rr], v, normal[rr])
             out.append(Contacts(tw, dist[rr] + hs, np.full(rr.size, thr_v), g,
                                 np.full(rr.size, kind), p_idx[rr], o_idx[rr], v, normal[rr]))
         return Contacts.concatenate(out, self.robot.n_dof)
 
-    def _polytope_pairs(self, va, vb, poses, t_idx, p_idx, *, obj_idx=None, piece_b=None):
+    def _polytope_pairs(self, verts, poses, t_idx, p_idx, *, obj_idx=None, piece_b=None):
         """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones.
 
-        A is robot piece ``p_idx`` at waypoint ``t_idx``; B is the world object ``obj_idx`` or the
-        robot piece ``piece_b`` at the same waypoint. Every overlapping pair is measured in one
-        compiled call (`sat_penetration_batch` on the packed hulls, placed by the body poses).
+        A is robot piece ``p_idx`` at waypoint ``t_idx`` (vertices ``verts`` (T, P, K, 3)); B is
+        the world object ``obj_idx`` or the robot piece ``piece_b`` at the same waypoint. Vertex
+        sets are read in place (`gjk_distance_indexed`), and every overlapping pair is measured
+        in one compiled call (`sat_penetration_batch` on the packed hulls, placed by the poses).
         """
-        res, inter = gjk_distance(va, vb, rel_tol=self.settings.gjk_rel_tol)
+        if obj_idx is not None:
+            vb, tb, pb_, nb = self.object_vertices[None], np.zeros_like(t_idx), obj_idx, self.object_nv
+        else:
+            vb, tb, pb_, nb = verts, t_idx, piece_b, self.piece_nv
+        res, inter = gjk_distance_indexed(verts, t_idx, p_idx, self.piece_nv, vb, tb, pb_, nb,
+                                          rel_tol=self.settings.gjk_rel_tol)
         dist, pa, normal, pb = res.distance, res.point_a, res.normal, res.point_b
         m = np.flatnonzero(inter)
         if m.size == 0:
             return dist, pa, normal, pb
         if self.plane_normal is not None:  # a planar robot: depth within its plane
             for i in m:
-                pen = planar_penetration(va[i], vb[i], self.plane_normal)
+                pen = planar_penetration(verts[t_idx[i], p_idx[i]], vb[tb[i], pb_[i]],
+                                         self.plane_normal)
                 dist[i], pa[i], pb[i], normal[i] = (pen.distance[0], pen.point_a[0], pen.point_b[0],
                                                     pen.normal[0])
             return dist, pa, normal, pb
@@ -556,15 +617,14 @@ class CollisionModel:
             return None
         extra = None
         if verts is not None:
-            v = verts[t_idx, p_idx]  # (R, K, 3)
             st = self.settings
-            r, vi, hs = _support_vertices(v, normal, pa, st.contact_vertices, st.contact_band)
+            r, vi, hs = self._support(verts, t_idx, p_idx, normal, pa, st.contact_vertices,
+                                      st.contact_band)
             if r.size:
-                extra = (r, v[r, vi], dist[r] + hs)
+                extra = (r, verts[t_idx[r], p_idx[r], vi], dist[r] + hs)
         pts = pa if extra is None else np.concatenate([pa, extra[1]])
         rr = np.arange(t_idx.size) if extra is None else np.concatenate([np.arange(t_idx.size), extra[0]])
-        J = self.jacobian_rows(Q, poses, t_idx[rr], self.piece_body[p_idx[rr]], pts)
-        grad = np.einsum("rj,rjn->rn", normal[rr], J)
+        grad = self._grad(Q, poses, t_idx[rr], self.piece_body[p_idx[rr]], pts, normal[rr])
         value = dist if extra is None else np.concatenate([dist, extra[2]])
         return Contacts(t_idx[rr], value, threshold[rr], grad, np.full(rr.size, kind), p_idx[rr], o_idx[rr],
                         pts, normal[rr])
@@ -572,15 +632,21 @@ class CollisionModel:
     def _interpolated_rows(self, Q, poses, verts, lo, hi, parent, leaf, a, f, reach, swept=0,
                            tag="waypoint"):
         """Eq. (10) rows by Frank-Wolfe over each near piece; with ``swept`` = K the vertex sets are
-        swept hulls (first K vertices at q_t, last K at q_{t+1}) and the rows are segment rows."""
+        swept hulls (first K vertices at q_t, last K at q_{t+1}; ``lo``, ``hi`` their bounds) and
+        the rows are segment rows."""
         v1, v2 = self.objects[parent], self.objects[leaf]
-        b = np.stack([np.minimum(v1.bounds[0], v2.bounds[0]), np.maximum(v1.bounds[1], v2.bounds[1])])
-        near = np.all((lo <= b[1] + reach) & (hi >= b[0] - reach), axis=2)
+        ob = self.object_bounds
+        b0, b1 = np.minimum(ob[parent, 0], ob[leaf, 0]), np.maximum(ob[parent, 1], ob[leaf, 1])
+        near = np.all((lo <= b1 + reach) & (hi >= b0 - reach), axis=2)
         t_idx, p_idx = np.nonzero(near)
         if t_idx.size == 0:
             return None
         tau = self.settings.fw_smoothing
-        vsets = verts[t_idx, p_idx]
+        if swept:  # the swept vertex sets, gathered from the placements: [q_t's K, q_{t+1}'s K]
+            h = np.repeat([0, 1], swept)
+            vsets = verts[t_idx[:, None] + h, p_idx[:, None], np.tile(np.arange(swept), 2)]
+        else:
+            vsets = verts[t_idx, p_idx]
         far = f.threshold(reach)
         # Warm start from the weights the same (waypoint, piece) pair ended with in the previous
         # query (SQP iterates move little), when the path has the same number of waypoints.
@@ -616,14 +682,11 @@ class CollisionModel:
             sa, sb = lam[:, :swept].sum(axis=1), lam[:, swept:].sum(axis=1)
             pa = np.einsum("rk,rkj->rj", lam[:, :swept], vsets[:, :swept]) / np.maximum(sa, 1e-300)[:, None]
             pb = np.einsum("rk,rkj->rj", lam[:, swept:], vsets[:, swept:]) / np.maximum(sb, 1e-300)[:, None]
-            Ja = self.jacobian_rows(Q, poses, t_idx, bodies, pa)
-            Jb = self.jacobian_rows(Q, poses, t_idx + 1, bodies, pb)
-            ga = sa[:, None] * np.einsum("rj,rjn->rn", grad_x, Ja)
-            gb = sb[:, None] * np.einsum("rj,rjn->rn", grad_x, Jb)
+            ga = self._grad(Q, poses, t_idx, bodies, pa, grad_x, sa)
+            gb = self._grad(Q, poses, t_idx + 1, bodies, pb, grad_x, sb)
             return Contacts(t_idx, val, np.full(R, thr), ga, np.full(R, INTERPOLATED), p_idx,
                             np.full(R, leaf), x, nrm, t_idx + 1, gb)
-        J = self.jacobian_rows(Q, poses, t_idx, bodies, x)
-        grad = np.einsum("rj,rjn->rn", grad_x, J)
+        grad = self._grad(Q, poses, t_idx, bodies, x, grad_x)
         return Contacts(t_idx, val, np.full(R, thr), grad, np.full(R, INTERPOLATED),
                         p_idx, np.full(R, leaf), x, nrm)
 
@@ -637,16 +700,14 @@ class CollisionModel:
         if t_idx.size == 0:
             return None
         pi, pj = i[k_idx], j[k_idx]
-        dist, pa, normal, pb = self._polytope_pairs(verts[t_idx, pi], verts[t_idx, pj], poses, t_idx, pi,
-                                                    piece_b=pj)
+        dist, pa, normal, pb = self._polytope_pairs(verts, poses, t_idx, pi, piece_b=pj)
         keep = dist <= reach
         t_idx, pi, pj = t_idx[keep], pi[keep], pj[keep]
         if t_idx.size == 0:
             return None
         dist, pa, normal, pb = dist[keep], pa[keep], normal[keep], pb[keep]
-        Ja = self.jacobian_rows(Q, poses, t_idx, self.piece_body[pi], pa)
-        Jb = self.jacobian_rows(Q, poses, t_idx, self.piece_body[pj], pb)
-        grad = np.einsum("rj,rjn->rn", normal, Ja - Jb)
+        grad = (self._grad(Q, poses, t_idx, self.piece_body[pi], pa, normal)
+                - self._grad(Q, poses, t_idx, self.piece_body[pj], pb, normal))
         return Contacts(t_idx, dist, np.full(t_idx.size, d_hat), grad, np.full(t_idx.size, SELF),
                         pi, pj, pa, normal)
 

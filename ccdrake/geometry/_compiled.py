@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["gjk_batch"]
+__all__ = ["gjk_batch", "gjk_indexed", "fw_interpolated"]
 
 @njit(cache=True, inline="always")
 def _dot3(w, i, j):  # pragma: no cover - compiled
@@ -531,3 +531,166 @@ def fw_interpolated(vsets, lam, n1, o1, t1, n2, o2, t2, alpha, kind, eta, cap, t
         gap[p] = gp
         iters[p] = it
         val_exact[p] = _interp(x0, x1, x2, n1, o1, t1, n2, o2, t2, alpha, kind, eta, cap, 0.0, gb)
+
+
+# ---------------------------------------------------------------------------- indexed GJK
+
+@njit(cache=True)
+def gjk_indexed(va, ta, pa_idx, na, swept, vb, tb, pb_idx, nb, rel_tol, max_iter, dist, pa, pb,
+                normal, iters, simplex_a, weights, inter):  # pragma: no cover - compiled
+    """`gjk_batch` on vertex sets read in place: A is va[ta[m], pa_idx[m], :na[pa_idx[m]]]
+    (with ``swept`` also va[ta[m] + 1, ...]: the swept hull, whose vertex i at the second pose
+    is numbered K + i, K = va.shape[2]), B is vb[tb[m], pb_idx[m], :nb[pb_idx[m]]]. Same
+    iteration and results as `gjk_batch` on the gathered (padded) sets, without gathering
+    them, and with supports over the real vertices only."""
+    m = ta.shape[0]
+    K = va.shape[2]
+    w = np.zeros((4, 3))
+    ia = np.zeros(4, dtype=np.int64)
+    ib = np.zeros(4, dtype=np.int64)
+    lam = np.zeros(4)
+    lam_g = np.zeros(4)
+    valid = np.zeros(4, dtype=np.bool_)
+    v = np.zeros(3)
+    D = np.zeros((4, 4))
+    nw = np.zeros((4, 3))
+    nia = np.zeros(4, dtype=np.int64)
+    nib = np.zeros(4, dtype=np.int64)
+    nl = np.zeros(4)
+    for p in range(m):
+        t0 = ta[p]
+        pp = pa_idx[p]
+        nva = na[pp]
+        tq = tb[p]
+        pq = pb_idx[p]
+        nvb = nb[pq]
+        for j in range(4):
+            ia[j] = 0
+            ib[j] = 0
+            lam[j] = 0.0
+        lam[1] = 1.0
+        for c in range(3):
+            w[1, c] = va[t0, pp, 0, c] - vb[tq, pq, 0, c]
+            v[c] = w[1, c]
+        it = 0
+        touching = False
+        for _ in range(max_iter):
+            it += 1
+            sa = 0
+            best = np.inf
+            for h in range(2 if swept else 1):
+                for i in range(nva):
+                    d = (va[t0 + h, pp, i, 0] * v[0] + va[t0 + h, pp, i, 1] * v[1]
+                         + va[t0 + h, pp, i, 2] * v[2])
+                    if d < best:
+                        best = d
+                        sa = i + h * K
+            sb = 0
+            best = -np.inf
+            for i in range(nvb):
+                d = vb[tq, pq, i, 0] * v[0] + vb[tq, pq, i, 1] * v[1] + vb[tq, pq, i, 2] * v[2]
+                if d > best:
+                    best = d
+                    sb = i
+            ha = sa // K
+            ka = sa - ha * K
+            wn0 = va[t0 + ha, pp, ka, 0] - vb[tq, pq, sb, 0]
+            wn1 = va[t0 + ha, pp, ka, 1] - vb[tq, pq, sb, 1]
+            wn2 = va[t0 + ha, pp, ka, 2] - vb[tq, pq, sb, 2]
+            vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+            gap = vv - (v[0] * wn0 + v[1] * wn1 + v[2] * wn2)
+            if vv <= 1e-24:
+                touching = True
+                break
+            dup = False
+            for j in range(4):
+                if lam[j] > 0.0 and ia[j] == sa and ib[j] == sb:
+                    dup = True
+            if gap <= rel_tol * vv or dup:
+                break
+            w[0, 0] = wn0
+            w[0, 1] = wn1
+            w[0, 2] = wn2
+            ia[0] = sa
+            ib[0] = sb
+            for j in range(4):
+                valid[j] = lam[j] > 0.0
+            valid[0] = True
+            _project(w, valid, lam_g, D)
+            used = 0
+            for j in range(4):
+                if lam_g[j] > 0.0:
+                    used += 1
+            v[0] = 0.0
+            v[1] = 0.0
+            v[2] = 0.0
+            for j in range(4):
+                for c in range(3):
+                    v[c] += lam_g[j] * w[j, c]
+            for j in range(4):
+                nia[j] = 0
+                nib[j] = 0
+                nl[j] = 0.0
+                for c in range(3):
+                    nw[j, c] = 0.0
+            s = 1
+            for j in range(4):
+                if lam_g[j] > 0.0 and s < 4:
+                    for c in range(3):
+                        nw[s, c] = w[j, c]
+                    nia[s] = ia[j]
+                    nib[s] = ib[j]
+                    nl[s] = lam_g[j]
+                    s += 1
+            if used == 4:
+                touching = True
+                for j in range(4):
+                    ia[j] = nia[j]
+                    ib[j] = nib[j]
+                    lam[j] = nl[j]
+                break
+            for j in range(4):
+                for c in range(3):
+                    w[j, c] = nw[j, c]
+                ia[j] = nia[j]
+                ib[j] = nib[j]
+                lam[j] = nl[j]
+        iters[p] = it
+        inter[p] = touching
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        b0 = 0.0
+        b1 = 0.0
+        b2 = 0.0
+        for j in range(4):
+            simplex_a[p, j] = ia[j]
+            weights[p, j] = lam[j]
+            ha = ia[j] // K
+            ka = ia[j] - ha * K
+            a0 += lam[j] * va[t0 + ha, pp, ka, 0]
+            a1 += lam[j] * va[t0 + ha, pp, ka, 1]
+            a2 += lam[j] * va[t0 + ha, pp, ka, 2]
+            b0 += lam[j] * vb[tq, pq, ib[j], 0]
+            b1 += lam[j] * vb[tq, pq, ib[j], 1]
+            b2 += lam[j] * vb[tq, pq, ib[j], 2]
+        pa[p, 0] = a0
+        pa[p, 1] = a1
+        pa[p, 2] = a2
+        pb[p, 0] = b0
+        pb[p, 1] = b1
+        pb[p, 2] = b2
+        dx = a0 - b0
+        dy = a1 - b1
+        dz = a2 - b2
+        dd = np.sqrt(dx * dx + dy * dy + dz * dz)
+        if touching or dd == 0.0:
+            dist[p] = 0.0
+            normal[p, 0] = 0.0
+            normal[p, 1] = 0.0
+            normal[p, 2] = 0.0
+        else:
+            dist[p] = dd
+            normal[p, 0] = dx / dd
+            normal[p, 1] = dy / dd
+            normal[p, 2] = dz / dd

@@ -33,7 +33,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ccdrake.geometry._compiled import fw_interpolated, gjk_batch
+from ccdrake.geometry._compiled import fw_interpolated, gjk_batch, gjk_indexed
 from ccdrake.geometry._penetration import epa_batch, sat_batch
 from ccdrake.geometry.convex import ConvexObject
 
@@ -150,6 +150,28 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
         gjk_batch(va, vb, float(rel_tol), int(max_iter), dist, pa, pb, normal, iters, ia, lam,
                   inter)
     return PairDistance(dist, pa, pb, normal, iters, ia, lam), inter
+
+
+def gjk_distance_indexed(va, ta, pa, na, vb, tb, pb, nb, *, swept: bool = False,
+                         rel_tol: float = 1e-10, max_iter: int = 64):
+    """`gjk_distance` of pairs whose vertex sets are read in place, not gathered.
+
+    A of pair m is ``va[ta[m], pa[m], :na[pa[m]]]`` (va (T, P, K, 3), e.g. the placed robot
+    pieces, na (P,) their real vertex counts), or with ``swept`` the union of that and
+    ``va[ta[m] + 1, pa[m], ...]`` (the swept hull between two waypoints; vertex i there is
+    numbered K + i in ``simplex_a``); B is ``vb[tb[m], pb[m], :nb[pb[m]]]``. Same iteration and
+    results as `gjk_distance` on the gathered sets (`ccdrake.geometry._compiled.gjk_indexed`).
+    """
+    ta, pa, tb, pb = (np.ascontiguousarray(x, dtype=np.int64) for x in (ta, pa, tb, pb))
+    m = ta.shape[0]
+    dist, p_a, p_b, normal = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    iters, ia, lam = np.zeros(m, np.int64), np.zeros((m, 4), np.int64), np.zeros((m, 4))
+    inter = np.zeros(m, dtype=bool)
+    if m:
+        gjk_indexed(va, ta, pa, np.ascontiguousarray(na, dtype=np.int64), bool(swept), vb, tb, pb,
+                    np.ascontiguousarray(nb, dtype=np.int64), float(rel_tol), int(max_iter), dist,
+                    p_a, p_b, normal, iters, ia, lam, inter)
+    return PairDistance(dist, p_a, p_b, normal, iters, ia, lam), inter
 
 
 def gjk_distance_numpy(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10,

@@ -1,0 +1,98 @@
+"""Compiled (numba) pieces of one collision query (`ccdrake.collision.CollisionModel.query`).
+
+The placement of the robot's pieces with their bounding boxes, and the support-plane rows of
+each measured pair, as single compiled loops instead of numpy expressions over padded (pairs,
+vertices) arrays. Pure numerics: no pydrake, no scene objects.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["place_pieces", "support_rows"]
+
+
+@njit(cache=True)
+def place_pieces(poses, piece_body, pv, nv, verts, lo, hi):  # pragma: no cover - compiled
+    """World vertices verts (T, P, K, 3) of the pieces pv (P, K, 3) (body frames, padded by
+    repeating vertex 0) on bodies piece_body (P,) at poses (T, B, 4, 4), and their axis-aligned
+    bounds lo, hi (T, P, 3) over the nv[p] real vertices."""
+    T = poses.shape[0]
+    P, K = pv.shape[0], pv.shape[1]
+    for t in range(T):
+        for p in range(P):
+            b = piece_body[p]
+            X = poses[t, b]
+            l0 = np.inf
+            l1 = np.inf
+            l2 = np.inf
+            h0 = -np.inf
+            h1 = -np.inf
+            h2 = -np.inf
+            for k in range(K):
+                x, y, z = pv[p, k, 0], pv[p, k, 1], pv[p, k, 2]
+                w0 = X[0, 0] * x + X[0, 1] * y + X[0, 2] * z + X[0, 3]
+                w1 = X[1, 0] * x + X[1, 1] * y + X[1, 2] * z + X[1, 3]
+                w2 = X[2, 0] * x + X[2, 1] * y + X[2, 2] * z + X[2, 3]
+                verts[t, p, k, 0] = w0
+                verts[t, p, k, 1] = w1
+                verts[t, p, k, 2] = w2
+                if k < nv[p]:
+                    l0 = min(l0, w0)
+                    l1 = min(l1, w1)
+                    l2 = min(l2, w2)
+                    h0 = max(h0, w0)
+                    h1 = max(h1, w1)
+                    h2 = max(h2, w2)
+            lo[t, p, 0], lo[t, p, 1], lo[t, p, 2] = l0, l1, l2
+            hi[t, p, 0], hi[t, p, 1], hi[t, p, 2] = h0, h1, h2
+
+
+@njit(cache=True)
+def support_rows(verts, t_idx, p_idx, nv, swept, normal, point, k, band, out_r, out_v,
+                 out_s):  # pragma: no cover - compiled
+    """Support-plane rows (`ccdrake.collision._support_vertices`): for each pair r, up to k
+    distinct real vertices of piece p_idx[r] at waypoint t_idx[r] (and, with ``swept``, at
+    t_idx[r] + 1: the swept hull, vertex index K + i for vertex i there) whose height
+    ``s = normal . (v - point)`` is at most ``band``, smallest first; a vertex that coincides
+    with the witness point is skipped. Writes (pair, vertex, s) triples; returns their count.
+    """
+    R = t_idx.shape[0]
+    K = verts.shape[2]
+    best_s = np.empty(k)
+    best_v = np.empty(k, np.int64)
+    c = 0
+    for r in range(R):
+        t = t_idx[r]
+        p = p_idx[r]
+        nx, ny, nz = normal[r, 0], normal[r, 1], normal[r, 2]
+        qx, qy, qz = point[r, 0], point[r, 1], point[r, 2]
+        m = 0  # kept so far, sorted by s
+        for half in range(2 if swept else 1):
+            for i in range(nv[p]):
+                dx = verts[t + half, p, i, 0] - qx
+                dy = verts[t + half, p, i, 1] - qy
+                dz = verts[t + half, p, i, 2] - qz
+                if dx * dx + dy * dy + dz * dz < 1e-18:
+                    continue
+                s = nx * dx + ny * dy + nz * dz
+                if s > band or (m == k and s >= best_s[m - 1]):
+                    continue
+                # Insert into the sorted list of the k smallest.
+                j = m if m < k else k - 1
+                while j > 0 and best_s[j - 1] > s:
+                    if j < k:
+                        best_s[j] = best_s[j - 1]
+                        best_v[j] = best_v[j - 1]
+                    j -= 1
+                best_s[j] = s
+                best_v[j] = i + half * K
+                if m < k:
+                    m += 1
+        for j in range(m):
+            out_r[c] = r
+            out_v[c] = best_v[j]
+            out_s[c] = best_s[j]
+            c += 1
+    return c
