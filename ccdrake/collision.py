@@ -29,7 +29,7 @@ from ccdrake.environment import FIXED, INTERPOLATED, SELF, Environment
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.convex import ConvexObject
 from ccdrake.geometry._penetration import swept_split
-from ccdrake.geometry._query import place_pieces, support_rows
+from ccdrake.geometry._query import near_boxes, place_pieces, sagitta, support_rows
 from ccdrake.geometry.distance import (
     PolytopeTable,
     epa_penetration_batch,
@@ -339,14 +339,14 @@ class CollisionModel:
         reach = d_hat + margin
         poses, verts, lo, hi = self._place(Q)
         box = (lo, hi)
-        sagitta = None
+        sag = None
         mid = None  # the halfway configurations, placed once for the sagitta and the segments
         if segments and Q.shape[0] > 1 and (arc_margin or env.pairs or self.settings.self_collision):
             Qm = 0.5 * (Q[:-1] + Q[1:])
             mid = (Qm, *self._place(Qm))
         if arc_margin and segments and Q.shape[0] > 1:
-            dev = mid[2] - 0.5 * (verts[:-1] + verts[1:])
-            sagitta = np.sqrt(np.einsum("tpkj,tpkj->tpk", dev, dev).max(axis=2))  # (T-1, P)
+            sag = np.empty((Q.shape[0] - 1, self.n_pieces))  # (T-1, P)
+            sagitta(verts, mid[2], self.piece_nv, sag)
         tm = {"fk": time.perf_counter() - t0}
         parts = self._all_rows(Q, poses, verts, d_hat, reach, tm, env, box=box)
         if segments and Q.shape[0] > 1:
@@ -356,9 +356,9 @@ class CollisionModel:
         a, b = out.waypoint, out.waypoint_b
         f_row = np.where(b >= 0, np.minimum(frac[a], frac[np.maximum(b, 0)]), frac[a])
         d_row = d_hat * f_row
-        if sagitta is not None:
+        if sag is not None:
             seg = b >= 0
-            d_row[seg] += sagitta[a[seg], out.piece[seg]]
+            d_row[seg] += sag[a[seg], out.piece[seg]]
         elif bulge is not None and Q.shape[0] > 1:
             seg = b >= 0
             d_row[seg] += np.asarray(bulge, dtype=float)[a[seg]]
@@ -386,15 +386,15 @@ class CollisionModel:
         tm["self"] = tm.get("self", 0.0) + time.perf_counter() - t
         return parts
 
-    def _near_fixed(self, lo, hi, reach, fixed):
-        ob = self.object_bounds[fixed]
-        near = np.all(
-            (lo[:, :, None, :] <= ob[None, None, :, 1, :] + reach)
-            & (hi[:, :, None, :] >= ob[None, None, :, 0, :] - reach),
-            axis=3,
-        )
-        t_idx, p_idx, o_loc = np.nonzero(near)
-        return t_idx, p_idx, fixed[o_loc]
+    def _near_fixed(self, lo, hi, reach, fixed, swept=False):
+        """(waypoint, piece, object) triples of the fixed objects whose boxes come within
+        ``reach`` of the pieces' boxes lo, hi (T, P, 3) (with ``swept``, of steps t -> t + 1)."""
+        T, P = lo.shape[:2]
+        cap = max(T - swept, 0) * P * fixed.size
+        t_idx, p_idx, o_idx = (np.empty(cap, np.int64) for _ in range(3))
+        c = near_boxes(lo, hi, bool(swept), self.object_bounds, np.ascontiguousarray(fixed, np.int64),
+                       float(reach), False, t_idx, p_idx, o_idx)
+        return t_idx[:c], p_idx[:c], o_idx[:c]
 
     def _fixed_rows(self, Q, poses, verts, lo, hi, d_hat, reach, fixed, only=None):
         if not fixed.size:
@@ -420,7 +420,7 @@ class CollisionModel:
         fallback = None
         fixed = env.fixed_array
         if fixed.size:
-            t_idx, p_idx, o_idx = self._near_fixed(lo, hi, reach, fixed)
+            t_idx, p_idx, o_idx = self._near_fixed(wlo, whi, reach, fixed, swept=True)
             if t_idx.size:
                 res, inter = gjk_distance_indexed(
                     verts, t_idx, p_idx, self.piece_nv, self.object_vertices[None],

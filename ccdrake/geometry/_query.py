@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["place_pieces", "support_rows"]
+__all__ = ["near_boxes", "place_pieces", "sagitta", "support_rows"]
 
 
 @njit(cache=True)
@@ -96,3 +96,55 @@ def support_rows(verts, t_idx, p_idx, nv, swept, normal, point, k, band, out_r, 
             out_s[c] = best_s[j]
             c += 1
     return c
+
+
+@njit(cache=True)
+def near_boxes(lo, hi, swept, ob, objs, reach, count_only, t_out, p_out, o_out):  # pragma: no cover
+    """Broadphase: (waypoint, piece, object) triples whose boxes come within ``reach``.
+
+    lo, hi (T, P, 3) piece bounds at each waypoint; with ``swept`` the box of steps t -> t + 1
+    (the union of both, t < T - 1); ob (O, 2, 3) object bounds; objs the object indices to
+    test. Writes the triples in (t, p, object) order and returns their count; with
+    ``count_only`` only counts.
+    """
+    T = lo.shape[0] - (1 if swept else 0)
+    P = lo.shape[1]
+    c = 0
+    for t in range(T):
+        for p in range(P):
+            l0, l1, l2 = lo[t, p, 0], lo[t, p, 1], lo[t, p, 2]
+            h0, h1, h2 = hi[t, p, 0], hi[t, p, 1], hi[t, p, 2]
+            if swept:
+                l0 = min(l0, lo[t + 1, p, 0])
+                l1 = min(l1, lo[t + 1, p, 1])
+                l2 = min(l2, lo[t + 1, p, 2])
+                h0 = max(h0, hi[t + 1, p, 0])
+                h1 = max(h1, hi[t + 1, p, 1])
+                h2 = max(h2, hi[t + 1, p, 2])
+            for j in range(objs.shape[0]):
+                o = objs[j]
+                if (l0 <= ob[o, 1, 0] + reach and h0 >= ob[o, 0, 0] - reach
+                        and l1 <= ob[o, 1, 1] + reach and h1 >= ob[o, 0, 1] - reach
+                        and l2 <= ob[o, 1, 2] + reach and h2 >= ob[o, 0, 2] - reach):
+                    if not count_only:
+                        t_out[c] = t
+                        p_out[c] = p
+                        o_out[c] = o
+                    c += 1
+    return c
+
+
+@njit(cache=True)
+def sagitta(verts, verts_m, nv, out):  # pragma: no cover - compiled
+    """out (T-1, P): the largest distance of a real vertex of each piece at the halfway
+    configuration from the midpoint of its two end positions (`CollisionModel.query`)."""
+    T1, P = verts_m.shape[0], verts_m.shape[1]
+    for t in range(T1):
+        for p in range(P):
+            best = 0.0
+            for k in range(nv[p]):
+                d0 = verts_m[t, p, k, 0] - 0.5 * (verts[t, p, k, 0] + verts[t + 1, p, k, 0])
+                d1 = verts_m[t, p, k, 1] - 0.5 * (verts[t, p, k, 1] + verts[t + 1, p, k, 1])
+                d2 = verts_m[t, p, k, 2] - 0.5 * (verts[t, p, k, 2] + verts[t + 1, p, k, 2])
+                best = max(best, d0 * d0 + d1 * d1 + d2 * d2)
+            out[t, p] = np.sqrt(best)
