@@ -29,7 +29,14 @@ from ccdrake.environment import FIXED, INTERPOLATED, SELF, Environment
 from ccdrake.errors import SettingsError
 from ccdrake.geometry.convex import ConvexObject
 from ccdrake.geometry._penetration import swept_split
-from ccdrake.geometry._query import near_boxes, place_pieces, sagitta, support_rows
+from ccdrake.geometry._query import (
+    gather_sets,
+    near_boxes,
+    place_pieces,
+    sagitta,
+    split_weights,
+    support_rows,
+)
 from ccdrake.geometry.distance import (
     PolytopeTable,
     epa_penetration_batch,
@@ -642,16 +649,15 @@ class CollisionModel:
         if t_idx.size == 0:
             return None
         tau = self.settings.fw_smoothing
-        if swept:  # the swept vertex sets, gathered from the placements: [q_t's K, q_{t+1}'s K]
-            h = np.repeat([0, 1], swept)
-            vsets = verts[t_idx[:, None] + h, p_idx[:, None], np.tile(np.arange(swept), 2)]
-        else:
-            vsets = verts[t_idx, p_idx]
+        # The vertex sets, real vertices first (a swept one: those at q_t, then at q_{t+1}).
+        K = verts.shape[2] * (2 if swept else 1)
+        vsets, counts = np.empty((t_idx.size, K, 3)), np.empty(t_idx.size, np.int64)
+        cold = np.empty((t_idx.size, 3))
+        gather_sets(verts, t_idx, p_idx, self.piece_nv, bool(swept), vsets, counts, cold)
         far = f.threshold(reach)
         # Warm start from the weights the same (waypoint, piece) pair ended with in the previous
         # query (SQP iterates move little), when the path has the same number of waypoints.
         key = (parent, leaf, swept, tag)
-        K = vsets.shape[1]
         x0 = np.zeros((t_idx.size, K))
         prev = self._fw_cache.get(key) if self.settings.fw_warm_start else None
         if prev is not None and prev[0].shape == near.shape and prev[1].shape[1] == K:
@@ -661,7 +667,8 @@ class CollisionModel:
             x0[hit] = lam_prev[j[hit]]
         fw = frank_wolfe_interpolated(
             v1, v2, a, f, vsets, x0_weights=x0, gap_tol=self.settings.fw_gap_tol,
-            max_iter=self.settings.fw_max_iter, stop_above=far, smoothing=tau)
+            max_iter=self.settings.fw_max_iter, stop_above=far, smoothing=tau, counts=counts,
+            cold_start=cold)
         x, grad_x, lam, val = fw.x, fw.grad, fw.weights, fw.exact
         table = np.full(near.shape, -1, dtype=np.int64)
         table[t_idx, p_idx] = np.arange(t_idx.size)
@@ -673,15 +680,16 @@ class CollisionModel:
         keep = val <= far
         if not np.any(keep):
             return None
-        t_idx, p_idx, x, val, grad_x, lam, vsets = (
-            t_idx[keep], p_idx[keep], x[keep], val[keep], grad_x[keep], lam[keep], vsets[keep])
+        if swept:  # each pose's share of the minimiser, and its point there
+            n_all = t_idx.size
+            sa, sb, pa, pb = np.empty(n_all), np.empty(n_all), np.empty((n_all, 3)), np.empty((n_all, 3))
+            split_weights(vsets, lam, self.piece_nv[p_idx], sa, sb, pa, pb)
+            sa, sb, pa, pb = sa[keep], sb[keep], pa[keep], pb[keep]
+        t_idx, p_idx, x, val, grad_x = t_idx[keep], p_idx[keep], x[keep], val[keep], grad_x[keep]
         nrm = grad_x / np.maximum(np.linalg.norm(grad_x, axis=1, keepdims=True), 1e-300)
         R = t_idx.size
         bodies = self.piece_body[p_idx]
         if swept:
-            sa, sb = lam[:, :swept].sum(axis=1), lam[:, swept:].sum(axis=1)
-            pa = np.einsum("rk,rkj->rj", lam[:, :swept], vsets[:, :swept]) / np.maximum(sa, 1e-300)[:, None]
-            pb = np.einsum("rk,rkj->rj", lam[:, swept:], vsets[:, swept:]) / np.maximum(sb, 1e-300)[:, None]
             ga = self._grad(Q, poses, t_idx, bodies, pa, grad_x, sa)
             gb = self._grad(Q, poses, t_idx + 1, bodies, pb, grad_x, sb)
             return Contacts(t_idx, val, np.full(R, thr), ga, np.full(R, INTERPOLATED), p_idx,

@@ -406,34 +406,34 @@ def _interp(px, py, pz, n1, o1, t1, n2, o2, t2, alpha, kind, eta, cap, tau, g): 
 
 
 @njit(cache=True)
-def fw_interpolated(vsets, lam, n1, o1, t1, n2, o2, t2, alpha, kind, eta, cap, tau, gap_tol,
-                    max_iter, stop_above, grid, x, val, grad, val_exact, gap,
+def fw_interpolated(vsets, counts, cold, lam, n1, o1, t1, n2, o2, t2, alpha, kind, eta, cap, tau,
+                    gap_tol, max_iter, stop_above, grid, x, val, grad, val_exact, gap,
                     iters):  # pragma: no cover - compiled
-    """Pairwise Frank-Wolfe minimising eq. (2) over conv(vsets[m]) for every m, in place.
+    """Pairwise Frank-Wolfe minimising eq. (2) over conv(vsets[m, :counts[m]]) for every m, in
+    place.
 
     The algorithm of `ccdrake.geometry.distance.frank_wolfe_min` on the interpolated SDF of the
     polytopes (n1, o1, t1) -> (n2, o2, t2) (planes, offsets, boundary triangles), smoothed
     inside with ``tau``; ``lam`` (M, K) holds warm-start weights (rows summing to < 0.5 start
-    cold) and receives the final ones. ``val_exact`` is the unsmoothed value at the final x.
+    cold) and receives the final ones (zero beyond each row's count). A cold row starts at the
+    vertex minimising the linearisation at cold[m] (the centroid of its vertex set). ``val_exact``
+    is the unsmoothed value at the final x.
     """
-    m, k = vsets.shape[0], vsets.shape[1]
+    m, kmax = vsets.shape[0], vsets.shape[1]
     ng = grid.shape[0]
     g = np.zeros(3)
     gb = np.zeros(3)
-    sd = np.zeros(k)
+    sd = np.zeros(kmax)
     for p in range(m):
+        k = counts[p]
+        for j in range(k, kmax):
+            lam[p, j] = 0.0
         tot = 0.0
         for j in range(k):
             tot += lam[p, j]
         if not tot > 0.5:
-            cx = 0.0
-            cy = 0.0
-            cz = 0.0
-            for j in range(k):
-                cx += vsets[p, j, 0]
-                cy += vsets[p, j, 1]
-                cz += vsets[p, j, 2]
-            _interp(cx / k, cy / k, cz / k, n1, o1, t1, n2, o2, t2, alpha, kind, eta, cap, tau, g)
+            _interp(cold[p, 0], cold[p, 1], cold[p, 2], n1, o1, t1, n2, o2, t2, alpha, kind, eta,
+                    cap, tau, g)
             best = np.inf
             jb = 0
             for j in range(k):

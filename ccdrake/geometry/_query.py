@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["near_boxes", "place_pieces", "sagitta", "support_rows"]
+__all__ = ["gather_sets", "split_weights", "near_boxes", "place_pieces", "sagitta", "support_rows"]
 
 
 @njit(cache=True)
@@ -148,3 +148,63 @@ def sagitta(verts, verts_m, nv, out):  # pragma: no cover - compiled
                 d2 = verts_m[t, p, k, 2] - 0.5 * (verts[t, p, k, 2] + verts[t + 1, p, k, 2])
                 best = max(best, d0 * d0 + d1 * d1 + d2 * d2)
             out[t, p] = np.sqrt(best)
+
+
+@njit(cache=True)
+def gather_sets(verts, t_idx, p_idx, nv, swept, out, counts, centroid):  # pragma: no cover
+    """Vertex sets of pieces p_idx at waypoints t_idx, real vertices first: out (R, L, 3) row r
+    holds piece p's nv[p] vertices at t (and with ``swept`` then at t + 1), counts[r] of them;
+    the rest of the row repeats the first. centroid (R, 3): the mean of the padded set
+    (verts[t, p] with its K slots, and verts[t + 1, p] when swept), the Frank-Wolfe cold start
+    of the padded layout, kept so that results do not depend on the layout."""
+    L = out.shape[1]
+    K = verts.shape[2]
+    for r in range(t_idx.shape[0]):
+        t, p = t_idx[r], p_idx[r]
+        n = nv[p]
+        c = 0
+        cx = 0.0
+        cy = 0.0
+        cz = 0.0
+        for h in range(2 if swept else 1):
+            for k in range(K):
+                cx += verts[t + h, p, k, 0]
+                cy += verts[t + h, p, k, 1]
+                cz += verts[t + h, p, k, 2]
+            for k in range(n):
+                for j in range(3):
+                    out[r, c, j] = verts[t + h, p, k, j]
+                c += 1
+        den = K * (2 if swept else 1)
+        centroid[r, 0], centroid[r, 1], centroid[r, 2] = cx / den, cy / den, cz / den
+        counts[r] = c
+        for k in range(c, L):
+            for j in range(3):
+                out[r, k, j] = out[r, 0, j]
+
+
+@njit(cache=True)
+def split_weights(vsets, lam, nv_rows, sa, sb, pa, pb):  # pragma: no cover - compiled
+    """For swept vertex sets laid out by `gather_sets` (nv_rows[r] vertices at q_t, then as
+    many at q_{t+1}) and convex weights lam on them: each pose's total weight sa, sb and the
+    weighted mean point of its vertices pa, pb (that pose's first vertex when its weight is 0)."""
+    for r in range(vsets.shape[0]):
+        n = nv_rows[r]
+        for h in range(2):
+            s = 0.0
+            x = 0.0
+            y = 0.0
+            z = 0.0
+            for k in range(h * n, (h + 1) * n):
+                w = lam[r, k]
+                s += w
+                x += w * vsets[r, k, 0]
+                y += w * vsets[r, k, 1]
+                z += w * vsets[r, k, 2]
+            d = max(s, 1e-300)
+            if h == 0:
+                sa[r] = s
+                pa[r, 0], pa[r, 1], pa[r, 2] = x / d, y / d, z / d
+            else:
+                sb[r] = s
+                pb[r, 0], pb[r, 1], pb[r, 2] = x / d, y / d, z / d

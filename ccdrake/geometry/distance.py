@@ -639,12 +639,17 @@ def frank_wolfe_interpolated(v1: ConvexObject, v2: ConvexObject, alpha: float, s
                              va: np.ndarray, *, x0_weights: np.ndarray | None = None,
                              gap_tol: float = 1e-6, max_iter: int = 40,
                              stop_above: float = np.inf, smoothing: float = 0.0,
-                             grid: tuple[float, ...] = tuple(0.4 ** np.arange(10))):
+                             grid: tuple[float, ...] = tuple(0.4 ** np.arange(10)),
+                             counts: np.ndarray | None = None,
+                             cold_start: np.ndarray | None = None):
     """`frank_wolfe_min` of eq. (2) for the pair v1 -> v2 over conv(va[m]), compiled.
 
     Same iteration and results as `frank_wolfe_min` with ``fun`` the interpolated SDF smoothed
     inside by ``smoothing`` (m); ``shaping`` is an `ExponentialShaping` or `LinearShaping`.
-    Returns a `FrankWolfeResult` whose ``exact`` is the unsmoothed value at x.
+    ``counts`` (M,): only the first counts[m] vertices of row m are used (the rest pad; default
+    all); ``cold_start`` (M, 3): the point whose linearisation picks a cold row's first vertex
+    (default the mean of all K rows of va, padding included, as `frank_wolfe_min`). Returns a
+    `FrankWolfeResult` whose ``exact`` is the unsmoothed value at x.
     """
     from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping
 
@@ -657,11 +662,15 @@ def frank_wolfe_interpolated(v1: ConvexObject, v2: ConvexObject, alpha: float, s
                         f"got {type(shaping).__name__}")
     va = np.ascontiguousarray(va, dtype=float)
     m, k, _ = va.shape
+    counts = (np.full(m, k, np.int64) if counts is None
+              else np.ascontiguousarray(counts, dtype=np.int64))
+    cold = (va.mean(axis=1) if cold_start is None
+            else np.ascontiguousarray(cold_start, dtype=float))
     lam = np.zeros((m, k)) if x0_weights is None else np.array(x0_weights, dtype=float)
     x, val, grad = np.zeros((m, 3)), np.zeros(m), np.zeros((m, 3))
     val_exact, gap, iters = np.zeros(m), np.zeros(m), np.zeros(m, dtype=np.int64)
     if m:
-        fw_interpolated(va, lam, v1.normals, v1.offsets, _triangles(v1), v2.normals, v2.offsets,
+        fw_interpolated(va, counts, cold, lam, v1.normals, v1.offsets, _triangles(v1), v2.normals, v2.offsets,
                         _triangles(v2), float(alpha), kind, eta, cap, float(smoothing),
                         float(gap_tol), int(max_iter), float(stop_above),
                         np.asarray(grid, dtype=float), x, val, grad, val_exact, gap, iters)
