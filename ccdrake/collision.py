@@ -243,16 +243,7 @@ class CollisionModel:
             self.object_vertices = np.zeros((0, 1, 3))
             self.object_bounds = np.zeros((0, 2, 3))
             self.object_nv = np.zeros(0, dtype=np.int64)
-        # Swept vertex sets (placements at q_t in slots [0, K), at q_{t+1} in [K, 2K)) gathered
-        # real vertices first: piece p's row of this table lists its nv at q_t, then its nv at
-        # q_{t+1}, then padding (the first vertex).
-        K = self.piece_vertices.shape[1]
-        sw = np.zeros((self.n_pieces, 2 * K), dtype=np.int64)
-        for i, nv in enumerate(self.piece_nv):
-            sw[i, :nv] = np.arange(nv)
-            sw[i, nv:2 * nv] = K + np.arange(nv)
-        self._swept_index = sw
-        self.n_fallback = 0  # swept pairs EPA could not measure (then Qhull + SAT), for tests
+        self.n_fallback = 0  # overlapping pairs EPA could not measure (then SAT), for tests
         self._axes_cache = None
         self._kin: dict = {}  # Q bytes -> (axes, origins) from the compiled chain (last few)
         try:  # compiled forward kinematics, checked against Drake (None: Drake's, per waypoint)
@@ -481,8 +472,8 @@ class CollisionModel:
         R = t_idx.size
         nv = self.piece_nv[p_idx]
         K = verts.shape[2]
-        idx = self._swept_index[p_idx]  # (R, 2K): real vertices at q_t, then at q_{t+1}
-        S = verts[t_idx[:, None] + (idx >= K), p_idx[:, None], idx % K]  # (R, 2K, 3)
+        S, cnt, cold = np.empty((R, 2 * K, 3)), np.empty(R, np.int64), np.empty((R, 3))
+        gather_sets(verts, t_idx, p_idx, self.piece_nv, True, S, cnt, cold)  # real ones first
         if self.plane_normal is not None:
             dist, normal, point = self._planar_swept(S, nv, o_idx)
         else:
@@ -556,7 +547,8 @@ class CollisionModel:
         A is robot piece ``p_idx`` at waypoint ``t_idx`` (vertices ``verts`` (T, P, K, 3)); B is
         the world object ``obj_idx`` or the robot piece ``piece_b`` at the same waypoint. Vertex
         sets are read in place (`gjk_distance_indexed`), and every overlapping pair is measured
-        in one compiled call (`sat_penetration_batch` on the packed hulls, placed by the poses).
+        in one compiled call (`epa_penetration_batch`: the SAT depth and witnesses; pairs where
+        it fails go to `sat_penetration_batch` on the packed hulls).
         """
         if obj_idx is not None:
             vb, tb, pb_, nb = self.object_vertices[None], np.zeros_like(t_idx), obj_idx, self.object_nv
@@ -575,14 +567,24 @@ class CollisionModel:
                 dist[i], pa[i], pb[i], normal[i] = (pen.distance[0], pen.point_a[0], pen.point_b[0],
                                                     pen.normal[0])
             return dist, pa, normal, pb
-        Xa = poses[t_idx[m], self.piece_body[p_idx[m]]]
-        if obj_idx is not None:  # world-frame obstacles
-            pen = sat_penetration_batch(self.piece_table, p_idx[m], Xa, self.object_table,
-                                        obj_idx[m], np.broadcast_to(np.eye(4), Xa.shape))
-        else:  # a second robot piece (self-collision)
-            Xb = poses[t_idx[m], self.piece_body[piece_b[m]]]
-            pen = sat_penetration_batch(self.piece_table, p_idx[m], Xa, self.piece_table,
-                                        piece_b[m], Xb)
+        # EPA on the placed vertex sets (the SAT depth and witnesses, several times faster on
+        # the robot's many-faced link hulls); SAT on the packed hulls where it fails.
+        pen, ok = epa_penetration_batch(verts[t_idx[m], p_idx[m]], vb[tb[m], pb_[m]],
+                                        self.piece_nv[p_idx[m]], nb[pb_[m]],
+                                        rel_tol=self.settings.gjk_rel_tol)
+        bad = m[~ok]
+        if bad.size:
+            self.n_fallback += bad.size
+            Xa = poses[t_idx[bad], self.piece_body[p_idx[bad]]]
+            if obj_idx is not None:  # world-frame obstacles
+                sat = sat_penetration_batch(self.piece_table, p_idx[bad], Xa, self.object_table,
+                                            obj_idx[bad], np.broadcast_to(np.eye(4), Xa.shape))
+            else:  # a second robot piece (self-collision)
+                Xb = poses[t_idx[bad], self.piece_body[piece_b[bad]]]
+                sat = sat_penetration_batch(self.piece_table, p_idx[bad], Xa, self.piece_table,
+                                            piece_b[bad], Xb)
+            for f in ("distance", "point_a", "point_b", "normal"):
+                getattr(pen, f)[~ok] = getattr(sat, f)
         dist[m], pa[m], pb[m], normal[m] = pen.distance, pen.point_a, pen.point_b, pen.normal
         return dist, pa, normal, pb
 
