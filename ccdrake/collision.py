@@ -1,20 +1,27 @@
 """Batched collision queries with gradients: the hot path of the planner.
 
 For a batch of configurations Q (T, n) the robot's convex pieces are placed by forward kinematics
-(Drake MultibodyPlant, `ccdrake.robots.RobotModel`), and every (waypoint, piece, object) pair that
-survives an AABB broadphase with ``margin`` is measured:
+(`ccdrake.robots.chain`, compiled and checked against Drake's MultibodyPlant; Drake itself for a
+robot the chain does not model), and every (waypoint, piece, object) pair that survives an AABB
+broadphase with ``margin`` is measured:
 
 * fixed objects (the current environment V_k, eq. 9): exact signed distance between polytopes,
-  GJK for separated pairs and the separating-axis theorem for overlapping ones
+  GJK for separated pairs and the separating-axis depth for overlapping ones
   (`ccdrake.geometry.distance`);
 * interpolated objects (a leaf object v^l_j being glued to its parent v_sigma(j), eq. 10):
   ``min over the piece of SDF^alpha`` by Frank-Wolfe (Section III), compared against the shaped
   threshold f(d_hat) so the constraint is exact at alpha = 0 and 1;
-* self-collision pairs of the robot's pieces (GJK/SAT like fixed objects).
+* self-collision pairs of the robot's pieces (GJK and penetration depth like fixed objects).
 
 Each reported row gives the waypoint, the value, its threshold, and the gradient with respect to
 that waypoint's q: ``d/dq = normal^T J_p(q)`` with ``J_p`` the translational Jacobian of the
 witness point fixed on the robot body (the envelope theorem).
+
+Every stage of a query is one compiled call over all its pairs (issue 16): placement and bounds,
+broadphase, GJK, the penetration depth of every overlapping pair (EPA on support functions, the
+separating-axis depth and witnesses; a straight-line start of a MoveIt problem has hundreds),
+Frank-Wolfe, support-plane rows and gradient rows. What stays in Python is per kind of row, not
+per pair.
 """
 
 from __future__ import annotations
@@ -43,7 +50,7 @@ from ccdrake.geometry.distance import (
     frank_wolfe_interpolated,
     gjk_distance,
     gjk_distance_indexed,
-    planar_penetration,
+    planar_penetration_batch,
     sat_penetration,
     sat_penetration_batch,
 )
@@ -327,8 +334,9 @@ class CollisionModel:
         With ``segments``, also rows between consecutive waypoints: the swept hull of each piece
         (the convex hull of its placements at q_t and q_{t+1}, as TrajOpt does) against fixed and
         interpolated objects, so the path cannot tunnel through a thin object between waypoints.
-        Where a swept hull overlaps a fixed object, its separating-axis depth is used (the hull is
-        built for those pairs only), so the row stays continuous; self-collision uses midpoints.
+        Where a swept hull overlaps a fixed object, its penetration depth is used (EPA on the
+        support function of the two placements; no hull is built), so the row stays continuous;
+        self-collision uses midpoints.
         """
         t0 = time.perf_counter()
         env = self.everything if env is None else env
@@ -495,14 +503,10 @@ class CollisionModel:
                         t_idx + 1, gb)
 
     def _planar_swept(self, S, nv, o_idx):
-        """`planar_penetration` of swept hulls of a planar robot (per pair)."""
-        R = S.shape[0]
-        dist, normal, point = np.empty(R), np.empty((R, 3)), np.empty((R, 3))
-        for m in range(R):
-            pen = planar_penetration(S[m, : 2 * nv[m]], self.objects[o_idx[m]].vertices,
-                                     self.plane_normal)
-            dist[m], normal[m], point[m] = pen.distance[0], pen.normal[0], pen.point_a[0]
-        return dist, normal, point
+        """`planar_penetration` of swept hulls of a planar robot (one compiled call)."""
+        pen = planar_penetration_batch(S, self.object_vertices[o_idx], self.plane_normal, 2 * nv,
+                                       self.object_nv[o_idx])
+        return pen.distance, pen.normal, pen.point_a
 
     def _split_rows(self, Q, poses, t_idx, p_idx, o_idx, dist, normal, idx, w, verts, kind, d_hat):
         """Rows of swept hulls: the witness point's weight on each pose splits the gradient.
@@ -542,7 +546,7 @@ class CollisionModel:
         return Contacts.concatenate(out, self.robot.n_dof)
 
     def _polytope_pairs(self, verts, poses, t_idx, p_idx, *, obj_idx=None, piece_b=None):
-        """Signed distance of polytope pairs: GJK, then SAT for the overlapping ones.
+        """Signed distance of polytope pairs: GJK, then the penetration depth of overlapping ones.
 
         A is robot piece ``p_idx`` at waypoint ``t_idx`` (vertices ``verts`` (T, P, K, 3)); B is
         the world object ``obj_idx`` or the robot piece ``piece_b`` at the same waypoint. Vertex
@@ -561,11 +565,9 @@ class CollisionModel:
         if m.size == 0:
             return dist, pa, normal, pb
         if self.plane_normal is not None:  # a planar robot: depth within its plane
-            for i in m:
-                pen = planar_penetration(verts[t_idx[i], p_idx[i]], vb[tb[i], pb_[i]],
-                                         self.plane_normal)
-                dist[i], pa[i], pb[i], normal[i] = (pen.distance[0], pen.point_a[0], pen.point_b[0],
-                                                    pen.normal[0])
+            pen = planar_penetration_batch(verts[t_idx[m], p_idx[m]], vb[tb[m], pb_[m]],
+                                           self.plane_normal, self.piece_nv[p_idx[m]], nb[pb_[m]])
+            dist[m], pa[m], pb[m], normal[m] = pen.distance, pen.point_a, pen.point_b, pen.normal
             return dist, pa, normal, pb
         # EPA on the placed vertex sets (the SAT depth and witnesses, several times faster on
         # the robot's many-faced link hulls); SAT on the packed hulls where it fails.

@@ -252,3 +252,27 @@ def test_depth_is_continuous_along_a_motion():
     step = np.abs(np.diff(wa, axis=0)).max()  # largest coordinate motion of a vertex per step
     dd = np.abs(np.diff(res.distance[inter]))
     assert dd.max() <= np.sqrt(3) * step + 1e-12
+
+
+def test_planar_batch_equals_planar_penetration():
+    """A car-like box turned in the plane against random polytopes: depth within the plane,
+    normal and witnesses as the per-pair 2-D separating-axis test on Qhull's hulls."""
+    from ccdrake.geometry.distance import planar_penetration, planar_penetration_batch
+
+    rng = np.random.default_rng(8)
+    M = 400
+    box = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+    turn = lambda a: np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+    va = np.stack([(box * [0.2, 0.1, 0.05]) @ turn(rng.uniform(0, 6.3)).T + [*rng.normal(size=2) * 0.1, 0]
+                   for _ in range(M)])
+    vb = np.stack([rng.normal(size=(12, 3)) * [0.2, 0.2, 0.3] + [*rng.normal(size=2) * 0.1, 0.1]
+                   for _ in range(M)])
+    idx = np.flatnonzero(gjk_distance(va, vb)[1])
+    assert idx.size > 300
+    res = planar_penetration_batch(va[idx], vb[idx], [0, 0, 1])
+    for r, i in enumerate(idx):
+        ref = planar_penetration(va[i], vb[i], [0, 0, 1])
+        assert res.distance[r] == pytest.approx(ref.distance[0], abs=1e-12)
+        np.testing.assert_allclose(res.normal[r], ref.normal[0], atol=1e-12)
+        np.testing.assert_allclose(res.point_a[r], ref.point_a[0], atol=1e-12)
+    assert np.all(np.abs(res.normal[:, 2]) < 1e-15)  # never out of the plane

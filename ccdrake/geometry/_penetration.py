@@ -28,7 +28,7 @@ from numba import njit
 
 from ccdrake.geometry._compiled import _project
 
-__all__ = ["sat_batch", "epa_batch", "swept_split"]
+__all__ = ["sat_batch", "epa_batch", "swept_split", "planar_batch"]
 
 # Kinds of the axis that won (also `PairDistance.kind`): a face of A, a face of B, an edge pair.
 KIND_A = 0
@@ -874,3 +874,122 @@ def swept_split(sv, nv, normal, dist, wt, pa_t, pa_u):  # pragma: no cover - com
             pa_u[p, 0], pa_u[p, 1], pa_u[p, 2] = a1x / c1, a1y / c1, a1z / c1
         else:
             pa_u[p, 0], pa_u[p, 1], pa_u[p, 2] = sv[p, n, 0], sv[p, n, 1], sv[p, n, 2]
+
+
+# ---------------------------------------------------------------------------- planar robots
+
+@njit(cache=True)
+def _hull2d(x, y, n, order, hull):  # pragma: no cover - compiled
+    """Counter-clockwise convex hull of the points (x, y)[:n] (Andrew's monotone chain,
+    collinear points dropped): writes point indices to hull, returns their count."""
+    # Sort by x, then y (a stable sort on y first, then on x).
+    o1 = np.argsort(y[:n], kind="mergesort")
+    xs = np.empty(n)
+    for i in range(n):
+        xs[i] = x[o1[i]]
+    o2 = np.argsort(xs, kind="mergesort")
+    for i in range(n):
+        order[i] = o1[o2[i]]
+    h = 0
+    for ii in range(n):  # the lower chain, left to right
+        i = order[ii]
+        while h >= 2 and ((x[hull[h - 1]] - x[hull[h - 2]]) * (y[i] - y[hull[h - 2]])
+                          - (y[hull[h - 1]] - y[hull[h - 2]]) * (x[i] - x[hull[h - 2]])) <= 0.0:
+            h -= 1
+        hull[h] = i
+        h += 1
+    lower_end = h  # the upper chain starts at the lower's last point, right to left
+    for ii in range(n - 2, -1, -1):
+        i = order[ii]
+        while h >= lower_end + 1 and ((x[hull[h - 1]] - x[hull[h - 2]]) * (y[i] - y[hull[h - 2]])
+                                      - (y[hull[h - 1]] - y[hull[h - 2]]) * (x[i] - x[hull[h - 2]])) <= 0.0:
+            h -= 1
+        hull[h] = i
+        h += 1
+    h -= 1  # its last point is the first again
+    return max(h, 1)
+
+
+@njit(cache=True)
+def planar_batch(va, nva, vb, nvb, e1, e2, dist, pa, pb, normal):  # pragma: no cover - compiled
+    """`ccdrake.geometry.distance.planar_penetration` of every pair, in place: the 2-D
+    separating-axis depth of the hulls projected on the plane spanned by e1, e2 (axes: the edge
+    normals of both projected hulls, then their negatives; the first maximum wins), with its
+    witness rule."""
+    m = va.shape[0]
+    ka, kb = va.shape[1], vb.shape[1]
+    xa, ya = np.empty(ka), np.empty(ka)
+    xb, yb = np.empty(kb), np.empty(kb)
+    oa, ob = np.empty(ka, np.int64), np.empty(kb, np.int64)
+    ha, hb = np.empty(2 * ka + 2, np.int64), np.empty(2 * kb + 2, np.int64)
+    ax = np.empty((2 * (ka + kb) + 4, 3))
+    own = np.empty(2 * (ka + kb) + 4, np.bool_)
+    for p in range(m):
+        na, nb = nva[p], nvb[p]
+        for i in range(na):
+            xa[i] = va[p, i, 0] * e1[0] + va[p, i, 1] * e1[1] + va[p, i, 2] * e1[2]
+            ya[i] = va[p, i, 0] * e2[0] + va[p, i, 1] * e2[1] + va[p, i, 2] * e2[2]
+        for i in range(nb):
+            xb[i] = vb[p, i, 0] * e1[0] + vb[p, i, 1] * e1[1] + vb[p, i, 2] * e1[2]
+            yb[i] = vb[p, i, 0] * e2[0] + vb[p, i, 1] * e2[1] + vb[p, i, 2] * e2[2]
+        ca = _hull2d(xa, ya, na, oa, ha)
+        cb = _hull2d(xb, yb, nb, ob, hb)
+        c = 0
+        for side in range(2):  # edge normals of A's hull, then B's
+            cnt = ca if side == 0 else cb
+            for k in range(cnt):
+                if side == 0:
+                    i, j = ha[k], ha[(k + 1) % cnt]
+                    dx, dy = xa[j] - xa[i], ya[j] - ya[i]
+                else:
+                    i, j = hb[k], hb[(k + 1) % cnt]
+                    dx, dy = xb[j] - xb[i], yb[j] - yb[i]
+                L = np.sqrt(dx * dx + dy * dy)
+                if L == 0.0:
+                    continue
+                nx, ny = dy / L, -dx / L  # outward for a counter-clockwise ring
+                for r in range(3):
+                    ax[c, r] = nx * e1[r] + ny * e2[r]
+                own[c] = side == 0
+                c += 1
+        for k in range(c):  # and their negatives
+            for r in range(3):
+                ax[c + k, r] = -ax[k, r]
+            own[c + k] = own[k]
+        best = -np.inf
+        kb_ = 0
+        for k in range(2 * c):
+            mn = np.inf
+            for i in range(na):
+                mn = min(mn, ax[k, 0] * va[p, i, 0] + ax[k, 1] * va[p, i, 1] + ax[k, 2] * va[p, i, 2])
+            mx = -np.inf
+            for i in range(nb):
+                mx = max(mx, ax[k, 0] * vb[p, i, 0] + ax[k, 1] * vb[p, i, 1] + ax[k, 2] * vb[p, i, 2])
+            if mn - mx > best:
+                best = mn - mx
+                kb_ = k
+        ux, uy, uz = ax[kb_, 0], ax[kb_, 1], ax[kb_, 2]
+        if own[kb_]:  # a's edge against b's support vertex
+            bi = 0
+            mx = -np.inf
+            for i in range(nb):
+                d = ux * vb[p, i, 0] + uy * vb[p, i, 1] + uz * vb[p, i, 2]
+                if d > mx:
+                    mx = d
+                    bi = i
+            for r in range(3):
+                pb[p, r] = vb[p, bi, r]
+                pa[p, r] = vb[p, bi, r] + best * ax[kb_, r]
+        else:
+            ai = 0
+            mn = np.inf
+            for i in range(na):
+                d = ux * va[p, i, 0] + uy * va[p, i, 1] + uz * va[p, i, 2]
+                if d < mn:
+                    mn = d
+                    ai = i
+            for r in range(3):
+                pa[p, r] = va[p, ai, r]
+                pb[p, r] = va[p, ai, r] - best * ax[kb_, r]
+        dist[p] = best
+        normal[p, 0], normal[p, 1], normal[p, 2] = ux, uy, uz

@@ -34,7 +34,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ccdrake.geometry._compiled import fw_interpolated, gjk_batch, gjk_indexed
-from ccdrake.geometry._penetration import epa_batch, sat_batch
+from ccdrake.geometry._penetration import epa_batch, planar_batch, sat_batch
 from ccdrake.geometry.convex import ConvexObject
 
 
@@ -473,12 +473,7 @@ def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDist
     """
     from scipy.spatial import ConvexHull
 
-    n = np.asarray(plane_normal, float)
-    n = n / np.linalg.norm(n)
-    e1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
-    E = np.stack([e1, e2])  # (2, 3): plane coordinates
+    E = _plane_basis(plane_normal)  # (2, 3): plane coordinates
 
     def edge_normals(v):
         p = v @ E.T
@@ -504,6 +499,34 @@ def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDist
         p_a = va[np.argmin(pa[:, k])]
         p_b = p_a - best * u
     return PairDistance(np.array([best]), p_a[None], p_b[None], u[None], np.array([0]))
+
+
+def _plane_basis(plane_normal) -> np.ndarray:
+    """(2, 3) orthonormal in-plane axes of `planar_penetration`."""
+    n = np.asarray(plane_normal, float)
+    n = n / np.linalg.norm(n)
+    e1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+    e1 /= np.linalg.norm(e1)
+    return np.stack([e1, np.cross(n, e1)])
+
+
+def planar_penetration_batch(va, vb, plane_normal, n_a=None, n_b=None) -> PairDistance:
+    """`planar_penetration` of M pairs in one compiled call (`_penetration.planar_batch`).
+
+    va (M, Ka, 3), vb (M, Kb, 3); n_a, n_b (M,) how many of each row are real (default all).
+    Same axes, order and witnesses as `planar_penetration` (its 2-D hulls by a monotone chain
+    instead of Qhull: where several axes tie, as parallel edges do, the first found may differ).
+    """
+    va = np.ascontiguousarray(va, dtype=float)
+    vb = np.ascontiguousarray(vb, dtype=float)
+    m = va.shape[0]
+    na = np.full(m, va.shape[1], np.int64) if n_a is None else np.ascontiguousarray(n_a, np.int64)
+    nb = np.full(m, vb.shape[1], np.int64) if n_b is None else np.ascontiguousarray(n_b, np.int64)
+    E = _plane_basis(plane_normal)
+    dist, pa, pb, nrm = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    if m:
+        planar_batch(va, na, vb, nb, E[0].copy(), E[1].copy(), dist, pa, pb, nrm)
+    return PairDistance(dist, pa, pb, nrm, np.zeros(m, np.int64))
 
 
 def _line_closest(p0, p1, q0, q1):
