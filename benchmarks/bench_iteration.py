@@ -129,7 +129,7 @@ def replay(model, calls, base_mod, reps: int):
             to.append(time.process_time() - t)
             wo.append(time.perf_counter() - w)
         out.append((min(tb), min(to), _diff(cb, co), Q.shape[0], min(wb), min(wo)))
-    return out
+    return out, ours.n_fallback
 
 
 def main(argv=None) -> int:
@@ -151,9 +151,11 @@ def main(argv=None) -> int:
           "baseline / ours (ms) | max value / gradient diff | pairs in one only |")
     print("|---|---|---|---|---|---|---|---|")
     all_b, all_o, sl_b, sl_o = [], [], [], []
+    n_fallback = 0
     for name, limit in names:
         model, calls, _ = record(load_scene(name), limit)
-        rows = replay(model, calls, base_mod, args.reps)
+        rows, fallback = replay(model, calls, base_mod, args.reps)
+        n_fallback += fallback
         big = [r for r in rows if r[3] > 1]
         if not big:
             continue
@@ -174,7 +176,7 @@ def main(argv=None) -> int:
         print(f"all queries: baseline median {statistics.median(all_b) * 1e3:.1f} ms, ours "
               f"{statistics.median(all_o) * 1e3:.1f} ms; straight lines: baseline median "
               f"{statistics.median(sl_b) * 1e3:.1f} ms, ours {statistics.median(sl_o) * 1e3:.1f} ms, "
-              f"max {max(sl_o) * 1e3:.1f} ms")
+              f"max {max(sl_o) * 1e3:.1f} ms; overlapping pairs EPA left to SAT: {n_fallback}")
     return 0
 
 

@@ -302,8 +302,11 @@ class CollisionModel:
         return g if scale is None else scale[:, None] * g
 
     def _support(self, verts, t_idx, p_idx, normal, point, k, band, swept=False):
-        """Support-plane rows (`_support_vertices` over the real vertices of each piece, or of
-        its swept hull with ``swept``): (pair, vertex, s) triples, compiled."""
+        """Support-plane rows (`_support_vertices` of each piece, or of its swept hull with
+        ``swept``): (pair, vertex, s) triples, compiled. As on the padded vertex arrays, a
+        piece's vertex 0 counts once per padding slot too: counting each vertex once (k
+        distinct vertices) raised the SQP's iterations on two of nine MotionBenchMaker problems
+        (19 -> 35, 10 -> 25; issue 16), so the rows stay as they were."""
         R = t_idx.shape[0]
         if k <= 0 or R == 0:
             return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)
@@ -312,7 +315,8 @@ class CollisionModel:
         c = support_rows(verts, np.ascontiguousarray(t_idx, dtype=np.int64),
                          np.ascontiguousarray(p_idx, dtype=np.int64), self.piece_nv, bool(swept),
                          np.ascontiguousarray(normal, dtype=float),
-                         np.ascontiguousarray(point, dtype=float), int(k), float(band), r, v, hs)
+                         np.ascontiguousarray(point, dtype=float), int(k), float(band), True, r, v,
+                         hs)
         return r[:c], v[:c], hs[:c]
 
     def query(self, Q, d_hat: float, *, env: Environment | None = None, ramp=None,
@@ -494,8 +498,8 @@ class CollisionModel:
                 pm = sat_penetration(ConvexObject.from_points(pts), self.objects[o_idx[m]], np.eye(4))
                 dist[m], normal[m], point[m] = pm.distance[0], pm.normal[0], pm.point_a[0]
         wt, pa_t, pa_u = np.empty(R), np.empty((R, 3)), np.empty((R, 3))
-        if R:
-            swept_split(S, nv, normal, dist, wt, pa_t, pa_u)
+        if R:  # vertex 0 weighted by its padding copies, as the padded sets counted it
+            swept_split(S, nv, K - nv + 1, normal, dist, wt, pa_t, pa_u)
         bodies = self.piece_body[p_idx]
         ga = self._grad(Q, poses, t_idx, bodies, pa_t, normal, wt)
         gb = self._grad(Q, poses, t_idx + 1, bodies, pa_u, normal, 1.0 - wt)

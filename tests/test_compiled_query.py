@@ -95,9 +95,10 @@ def test_placement_bounds_and_broadphase_match_numpy(franka):
         np.testing.assert_array_equal(o, fixed[o_ref])
 
 
-def test_support_rows_match_numpy_on_real_vertices():
-    """The compiled rows are `_support_vertices` over each piece's real vertices (padding, which
-    repeats a vertex, is not read), smallest height first."""
+@pytest.mark.parametrize("padded", [False, True])
+def test_support_rows_match_numpy(padded):
+    """The compiled rows are `_support_vertices` over each piece's real vertices, smallest
+    height first, or (``padded``) over the padded arrays, where vertex 0's copies count."""
     rng = np.random.default_rng(5)
     P, K = 3, 20
     nv = np.array([20, 12, 8])
@@ -109,25 +110,34 @@ def test_support_rows_match_numpy_on_real_vertices():
     p = rng.integers(0, P, R)
     normal = rng.normal(size=(R, 3))
     normal /= np.linalg.norm(normal, axis=1, keepdims=True)
-    point = verts[t, p, 0].copy()
+    normal[::3] = (verts[t, p, 1] - verts[t, p, 0])[::3]  # vertex 0 low: its copies compete
+    normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+    point = verts[t, p, 1].copy()
     point[::2] = (verts[t, p, :5].mean(axis=1))[::2]
+    dup = 0
     for swept in (False, True):
         k, band = 4, 0.12
         r, v, s = (np.empty(R * k, np.int64), np.empty(R * k, np.int64), np.empty(R * k))
-        c = support_rows(verts, t, p, nv, swept, normal, point, k, band, r, v, s)
+        c = support_rows(verts, t, p, nv, swept, normal, point, k, band, padded, r, v, s)
         got = {}
         for i in range(c):
             got.setdefault(r[i], []).append((v[i], s[i]))
         for i in range(R):
-            n = nv[p[i]]
+            n = K if padded else nv[p[i]]
             sets = [verts[t[i], p[i], :n]] + ([verts[t[i] + 1, p[i], :n]] if swept else [])
             ids = np.concatenate([np.arange(n)] + ([K + np.arange(n)] if swept else []))
             rr, vi, hs = _support_vertices(np.concatenate(sets)[None], normal[i:i + 1], point[i:i + 1], k, band)
             ref = sorted(zip(ids[vi], hs), key=lambda z: z[1])
+            if padded:  # a copy of vertex 0 stands for vertex 0 of its pose
+                ref = [((K if a >= K else 0) if a % K >= nv[p[i]] else a, b)
+                       for a, b in zip(ids[vi], hs)]
+                ref = sorted(ref, key=lambda z: z[1])
             mine = got.get(i, [])
-            assert [a for a, _ in mine] == [a for a, _ in ref]
+            assert sorted(a for a, _ in mine) == sorted(a for a, _ in ref)
             np.testing.assert_allclose([b for _, b in mine], [b for _, b in ref], atol=1e-15)
+            dup += len(mine) - len({a for a, _ in mine})
         assert c > R
+    assert (dup > 0) == padded  # copies of vertex 0 took rows only in the padded view
 
 
 def test_indexed_gjk_equals_gjk_on_gathered_sets():

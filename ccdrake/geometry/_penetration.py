@@ -826,13 +826,14 @@ def epa_batch(va, nva, vb, nvb, rel_tol, dist, pa, pb, normal, kind, status):  #
 
 
 @njit(cache=True)
-def swept_split(sv, nv, normal, dist, wt, pa_t, pa_u):  # pragma: no cover - compiled
+def swept_split(sv, nv, mult0, normal, dist, wt, pa_t, pa_u):  # pragma: no cover - compiled
     """Split a swept-hull contact between its two poses (`CollisionModel._swept_penetration_rows`).
 
     sv (M, L, 3): the piece's nv[m] vertices at q_t in slots [0, nv), the same at q_{t+1} in
     [nv, 2 nv). The contact feature is the set of vertices within 1e-9 + 1e-3 * depth of the
     support plane along the normal; wt[m] is the fraction of it at q_t, pa_t / pa_u the means
-    of its vertices at each pose (that pose's first vertex if none).
+    of its vertices at each pose (that pose's first vertex if none). Each pose's vertex 0
+    counts mult0[m] times (the padded layout's copies of it; 1 to count every vertex once).
     """
     m = sv.shape[0]
     for p in range(m):
@@ -855,16 +856,17 @@ def swept_split(sv, nv, normal, dist, wt, pa_t, pa_u):  # pragma: no cover - com
         for k in range(2 * n):
             s = sv[p, k, 0] * ux + sv[p, k, 1] * uy + sv[p, k, 2] * uz
             if s <= lo + tol:
+                w = float(mult0[p]) if (k == 0 or k == n) else 1.0
                 if k < n:
-                    c0 += 1.0
-                    a0x += sv[p, k, 0]
-                    a0y += sv[p, k, 1]
-                    a0z += sv[p, k, 2]
+                    c0 += w
+                    a0x += w * sv[p, k, 0]
+                    a0y += w * sv[p, k, 1]
+                    a0z += w * sv[p, k, 2]
                 else:
-                    c1 += 1.0
-                    a1x += sv[p, k, 0]
-                    a1y += sv[p, k, 1]
-                    a1z += sv[p, k, 2]
+                    c1 += w
+                    a1x += w * sv[p, k, 0]
+                    a1y += w * sv[p, k, 1]
+                    a1z += w * sv[p, k, 2]
         wt[p] = c0 / (c0 + c1)
         if c0 > 0:
             pa_t[p, 0], pa_t[p, 1], pa_t[p, 2] = a0x / c0, a0y / c0, a0z / c0

@@ -50,13 +50,15 @@ def place_pieces(poses, piece_body, pv, nv, verts, lo, hi):  # pragma: no cover 
 
 
 @njit(cache=True)
-def support_rows(verts, t_idx, p_idx, nv, swept, normal, point, k, band, out_r, out_v,
+def support_rows(verts, t_idx, p_idx, nv, swept, normal, point, k, band, padded, out_r, out_v,
                  out_s):  # pragma: no cover - compiled
     """Support-plane rows (`ccdrake.collision._support_vertices`): for each pair r, up to k
-    distinct real vertices of piece p_idx[r] at waypoint t_idx[r] (and, with ``swept``, at
-    t_idx[r] + 1: the swept hull, vertex index K + i for vertex i there) whose height
-    ``s = normal . (v - point)`` is at most ``band``, smallest first; a vertex that coincides
-    with the witness point is skipped. Writes (pair, vertex, s) triples; returns their count.
+    vertices of piece p_idx[r] at waypoint t_idx[r] (and, with ``swept``, at t_idx[r] + 1: the
+    swept hull, vertex index K + i for vertex i there) whose height ``s = normal . (v - point)``
+    is at most ``band``, smallest first; a vertex that coincides with the witness point is
+    skipped. With ``padded`` the vertex sets are taken as `_support_vertices` sees the padded
+    layout: each pose's vertex 0 counts once per padding slot too (K - nv + 1 times), so it may
+    take several of the k rows. Writes (pair, vertex, s) triples; returns their count.
     """
     R = t_idx.shape[0]
     K = verts.shape[2]
@@ -77,19 +79,20 @@ def support_rows(verts, t_idx, p_idx, nv, swept, normal, point, k, band, out_r, 
                 if dx * dx + dy * dy + dz * dz < 1e-18:
                     continue
                 s = nx * dx + ny * dy + nz * dz
-                if s > band or (m == k and s >= best_s[m - 1]):
-                    continue
-                # Insert into the sorted list of the k smallest.
-                j = m if m < k else k - 1
-                while j > 0 and best_s[j - 1] > s:
-                    if j < k:
+                mult = K - nv[p] + 1 if (padded and i == 0) else 1
+                for _ in range(mult):
+                    if s > band or (m == k and s >= best_s[m - 1]):
+                        break
+                    # Insert into the sorted list of the k smallest (after equal ones).
+                    j = m if m < k else k - 1
+                    while j > 0 and best_s[j - 1] > s:
                         best_s[j] = best_s[j - 1]
                         best_v[j] = best_v[j - 1]
-                    j -= 1
-                best_s[j] = s
-                best_v[j] = i + half * K
-                if m < k:
-                    m += 1
+                        j -= 1
+                    best_s[j] = s
+                    best_v[j] = i + half * K
+                    if m < k:
+                        m += 1
         for j in range(m):
             out_r[c] = r
             out_v[c] = best_v[j]
