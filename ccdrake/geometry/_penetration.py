@@ -455,9 +455,10 @@ def _expand_simplex(va, p, na, vb, nb, n, W, IA, IB, eps):  # pragma: no cover -
     if n == 1:
         ok = False
         for k in range(6):
-            d = np.zeros(3)
-            d[k // 2] = 1.0 if k % 2 == 0 else -1.0
-            _add_support(va, p, na, vb, nb, d[0], d[1], d[2], W, IA, IB, 1)
+            sg = 1.0 if k % 2 == 0 else -1.0
+            ax = k // 2
+            _add_support(va, p, na, vb, nb, sg if ax == 0 else 0.0, sg if ax == 1 else 0.0,
+                         sg if ax == 2 else 0.0, W, IA, IB, 1)
             ex, ey, ez = W[1, 0] - W[0, 0], W[1, 1] - W[0, 1], W[1, 2] - W[0, 2]
             if ex * ex + ey * ey + ez * ez > eps * eps:
                 ok = True
@@ -468,17 +469,23 @@ def _expand_simplex(va, p, na, vb, nb, n, W, IA, IB, eps):  # pragma: no cover -
     if n == 2:
         dx, dy, dz = W[1, 0] - W[0, 0], W[1, 1] - W[0, 1], W[1, 2] - W[0, 2]
         dl = np.sqrt(dx * dx + dy * dy + dz * dz)
-        ax = np.abs(np.array([dx, dy, dz]))
-        k = int(np.argmin(ax))
-        e = np.zeros(3)
-        e[k] = 1.0
-        v1 = np.array([dy * e[2] - dz * e[1], dz * e[0] - dx * e[2], dx * e[1] - dy * e[0]])
-        v2 = np.array([dy * v1[2] - dz * v1[1], dz * v1[0] - dx * v1[2], dx * v1[1] - dy * v1[0]])
+        # v1 = d x (the axis along d's smallest component), v2 = d x v1: both normal to d.
+        if abs(dx) <= abs(dy) and abs(dx) <= abs(dz):
+            v1x, v1y, v1z = 0.0, dz, -dy
+        elif abs(dy) <= abs(dz):
+            v1x, v1y, v1z = -dz, 0.0, dx
+        else:
+            v1x, v1y, v1z = dy, -dx, 0.0
+        v2x, v2y, v2z = dy * v1z - dz * v1y, dz * v1x - dx * v1z, dx * v1y - dy * v1x
+        n1 = np.sqrt(v1x * v1x + v1y * v1y + v1z * v1z)
+        n2 = np.sqrt(v2x * v2x + v2y * v2y + v2z * v2z)
         ok = False
-        for t in range(8):
-            ang = t * np.pi / 4.0
-            d = np.cos(ang) * v1 / np.linalg.norm(v1) + np.sin(ang) * v2 / np.linalg.norm(v2)
-            _add_support(va, p, na, vb, nb, d[0], d[1], d[2], W, IA, IB, 2)
+        for t in range(8):  # directions around the line, 45 degrees apart
+            c, s = np.cos(t * np.pi / 4.0), np.sin(t * np.pi / 4.0)
+            ex = c * v1x / n1 + s * v2x / n2
+            ey = c * v1y / n1 + s * v2y / n2
+            ez = c * v1z / n1 + s * v2z / n2
+            _add_support(va, p, na, vb, nb, ex, ey, ez, W, IA, IB, 2)
             rx, ry, rz = W[2, 0] - W[0, 0], W[2, 1] - W[0, 1], W[2, 2] - W[0, 2]
             cx, cy, cz = ry * dz - rz * dy, rz * dx - rx * dz, rx * dy - ry * dx
             if np.sqrt(cx * cx + cy * cy + cz * cz) > eps * dl:  # off the line
@@ -495,7 +502,8 @@ def _expand_simplex(va, p, na, vb, nb, n, W, IA, IB, eps):  # pragma: no cover -
         if nl <= 0.0:
             return False
         ok = False
-        for sgn in (1.0, -1.0):
+        for k in range(2):
+            sgn = 1.0 - 2.0 * k
             _add_support(va, p, na, vb, nb, sgn * nx, sgn * ny, sgn * nz, W, IA, IB, 3)
             h = (nx * (W[3, 0] - W[0, 0]) + ny * (W[3, 1] - W[0, 1]) + nz * (W[3, 2] - W[0, 2])) / nl
             if abs(h) > eps:
