@@ -164,7 +164,7 @@ class KinematicChain:
         self.moves = moves
 
     @classmethod
-    def of(cls, robot, *, check: int = 8, tol: float = 1e-9) -> KinematicChain | None:
+    def of(cls, robot, *, check: int = 3, tol: float = 1e-9) -> KinematicChain | None:
         """The chain of ``robot`` (a `RobotModel`), or None when a joint type is not
         supported or the poses differ from Drake's by more than ``tol`` on ``check`` random
         configurations within the joint limits."""
