@@ -14,7 +14,12 @@ constrained pair, and how many pairs only one of them constrains.
 
 ``--mbm-all`` adds every MotionBenchMaker problem of ../shared (their straight-line queries:
 the first ``--queries`` queries of each plan only, the plan is cut there). Problem names:
-``<family>_panda/<NNNN>`` or ``teh<seed>`` (tool-extraction-hard).
+``<family>_panda/<NNNN>``, ``teh<seed>`` (tool-extraction-hard) or ``te<seed>``
+(tool-extraction); ``teh0-29`` expands to a range.
+
+``--outcomes`` instead plans every problem twice, with this tree's collision model and with the
+baseline's (swapped in for `ccdrake.planner.CollisionModel`), and prints status, validated
+success and SQP iterations of both, and the problems whose success flips.
 """
 
 from __future__ import annotations
@@ -45,9 +50,25 @@ class _Enough(Exception):
     pass
 
 
+def expand(names: str) -> list[str]:
+    """``teh0-3,box_panda/0001`` -> teh0, teh1, teh2, teh3, box_panda/0001."""
+    out = []
+    for n in filter(None, names.split(",")):
+        head = n.rstrip("0123456789-")
+        tail = n[len(head):]
+        if "-" in tail and head in ("teh", "te"):
+            a, b = tail.split("-")
+            out += [f"{head}{i}" for i in range(int(a), int(b) + 1)]
+        else:
+            out.append(n)
+    return out
+
+
 def load_scene(name: str):
     if name.startswith("teh"):
         return generate("tool-extraction-hard", seed=int(name[3:]))
+    if name.startswith("te"):
+        return generate("tool-extraction", seed=int(name[2:]))
     fam = name.split("/")[0]
     return dict(load_motionbenchmaker(str(MBM), family=fam))[name]
 
@@ -72,6 +93,8 @@ def record(scene, max_queries: int | None = None):
         result = None
     finally:
         C.CollisionModel.query = orig
+    if not calls:  # the plan stopped before any query (an invalid start or goal)
+        return None, [], result
     model = max({id(c[0]): c[0] for c in calls}.values(), key=lambda m: sum(c[0] is m for c in calls))
     return model, [(Q, d, kw) for m, Q, d, kw in calls if m is model], result
 
@@ -132,6 +155,38 @@ def replay(model, calls, base_mod, reps: int):
     return out, ours.n_fallback
 
 
+def outcomes(names, base_mod, time_limit: float) -> None:
+    """Plan each problem with this tree's collision model and the baseline's."""
+    import ccdrake.planner as planner_module
+
+    ours_cls = planner_module.CollisionModel
+    print("| problem | ours: status, iterations | baseline: status, iterations |")
+    print("|---|---|---|")
+    tally = {"ours": [0, 0], "baseline": [0, 0]}
+    flips = []
+    try:
+        for name in names:
+            scene = load_scene(name)
+            res = {}
+            for label, cls in (("ours", ours_cls), ("baseline", base_mod.CollisionModel)):
+                planner_module.CollisionModel = cls
+                r = plan(scene, PlanSettings(time_limit=time_limit))
+                res[label] = r
+                tally[label][0] += bool(r.success)
+                tally[label][1] += int(r.iterations)
+            if res["ours"].success != res["baseline"].success:
+                flips.append(f"{name} ({'now solved' if res['ours'].success else 'now FAILS'})")
+            print(f"| {name} | {res['ours'].status.value} {'(valid)' if res['ours'].success else ''}, "
+                  f"{res['ours'].iterations} | {res['baseline'].status.value} "
+                  f"{'(valid)' if res['baseline'].success else ''}, {res['baseline'].iterations} |",
+                  flush=True)
+    finally:
+        planner_module.CollisionModel = ours_cls
+    print(f"solved: ours {tally['ours'][0]}/{len(names)}, baseline {tally['baseline'][0]}/{len(names)}; "
+          f"SQP iterations in all: ours {tally['ours'][1]}, baseline {tally['baseline'][1]}; "
+          f"flips: {', '.join(flips) or 'none'}")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--problems", default=DEFAULT)
@@ -139,9 +194,14 @@ def main(argv=None) -> int:
     ap.add_argument("--baseline", default="2d6a623")
     ap.add_argument("--queries", type=int, default=3, help="queries per plan with --mbm-all")
     ap.add_argument("--reps", type=int, default=3, help="runs of each query (the fastest counts)")
+    ap.add_argument("--outcomes", action="store_true", help="compare plans, not queries")
+    ap.add_argument("--time-limit", type=float, default=120.0, help="per plan with --outcomes, s")
     args = ap.parse_args(argv)
     base_mod = load_baseline(args.baseline)
-    names = [(n, None) for n in args.problems.split(",") if n]
+    if args.outcomes:
+        outcomes(expand(args.problems), base_mod, args.time_limit)
+        return 0
+    names = [(n, None) for n in expand(args.problems)]
     if args.mbm_all:
         names += [(n, args.queries) for n, _ in load_motionbenchmaker(str(MBM))]
     host = machine_info()
@@ -153,7 +213,10 @@ def main(argv=None) -> int:
     all_b, all_o, sl_b, sl_o = [], [], [], []
     n_fallback = 0
     for name, limit in names:
-        model, calls, _ = record(load_scene(name), limit)
+        model, calls, result = record(load_scene(name), limit)
+        if model is None:
+            print(f"| {name} | 0 | - | - | - | - | - | - |  ({result.status.value}: no query)")
+            continue
         rows, fallback = replay(model, calls, base_mod, args.reps)
         n_fallback += fallback
         big = [r for r in rows if r[3] > 1]
@@ -173,6 +236,8 @@ def main(argv=None) -> int:
               f"{big[0][0] * 1e3:.1f} / {big[0][1] * 1e3:.1f} | {dv:.1e} / {dg:.1e} | {only} |",
               flush=True)
     if all_b:
+        print(f"problems: {len(sl_b)}; queries: {len(all_b)}; ours over 5 ms: "
+              f"{sum(o > 5e-3 for o in all_o)}; straight lines over 5 ms: {sum(o > 5e-3 for o in sl_o)}")
         print(f"all queries: baseline median {statistics.median(all_b) * 1e3:.1f} ms, ours "
               f"{statistics.median(all_o) * 1e3:.1f} ms; straight lines: baseline median "
               f"{statistics.median(sl_b) * 1e3:.1f} ms, ours {statistics.median(sl_o) * 1e3:.1f} ms, "
