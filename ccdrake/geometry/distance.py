@@ -12,6 +12,10 @@ vertex, which changes no support point):
 * `sat_penetration`: exact signed distance of OVERLAPPING pairs (minus the minimum translation
   distance) by the separating-axis theorem: the best axis is a face normal of A or B or the cross
   product of an edge direction of A with one of B.
+* `sat_penetration_batch` / `epa_penetration_batch`: the same depth for every overlapping pair
+  of a query in one compiled call (`ccdrake.geometry._penetration`): SAT over packed hulls
+  (`PolytopeTable`), or EPA on bare vertex sets (a swept hull, the union of two placements of
+  a piece, whose hull is never built).
 * `frank_wolfe_min`: min over x in conv(A) of a convex function g (the interpolated SDF of
   eq. (2) in the planner, Section III), by pairwise Frank-Wolfe with a secant line search. The
   duality gap ``grad g(x) . (x - s)`` is an upper bound on ``g(x) - min g`` and is returned.
@@ -29,7 +33,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ccdrake.geometry._compiled import fw_interpolated, gjk_batch
+from ccdrake.geometry._compiled import fw_interpolated, gjk_batch, gjk_indexed
+from ccdrake.geometry._penetration import epa_batch, planar_batch, sat_batch
 from ccdrake.geometry.convex import ConvexObject
 
 
@@ -44,6 +49,8 @@ class PairDistance:
     simplex_a, weights : (M, 4) vertex indices into A's vertex array and their convex weights,
         so ``point_a = sum weights * va[simplex_a]`` (GJK only; None otherwise). Lets a caller
         split a witness point of a swept hull between the two poses that span it.
+    kind : (M,) which axis won a penetration query: 0 a face of A, 1 a face of B, 2 an edge
+        pair (the batched penetration kernels only; None otherwise).
     """
 
     distance: np.ndarray
@@ -53,6 +60,7 @@ class PairDistance:
     iterations: np.ndarray
     simplex_a: np.ndarray | None = None
     weights: np.ndarray | None = None
+    kind: np.ndarray | None = None
 
 
 # Sub-faces of a simplex that contain slot 0 (the newest support point): by the GJK argument the
@@ -142,6 +150,28 @@ def gjk_distance(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10, max_
         gjk_batch(va, vb, float(rel_tol), int(max_iter), dist, pa, pb, normal, iters, ia, lam,
                   inter)
     return PairDistance(dist, pa, pb, normal, iters, ia, lam), inter
+
+
+def gjk_distance_indexed(va, ta, pa, na, vb, tb, pb, nb, *, swept: bool = False,
+                         rel_tol: float = 1e-10, max_iter: int = 64):
+    """`gjk_distance` of pairs whose vertex sets are read in place, not gathered.
+
+    A of pair m is ``va[ta[m], pa[m], :na[pa[m]]]`` (va (T, P, K, 3), e.g. the placed robot
+    pieces, na (P,) their real vertex counts), or with ``swept`` the union of that and
+    ``va[ta[m] + 1, pa[m], ...]`` (the swept hull between two waypoints; vertex i there is
+    numbered K + i in ``simplex_a``); B is ``vb[tb[m], pb[m], :nb[pb[m]]]``. Same iteration and
+    results as `gjk_distance` on the gathered sets (`ccdrake.geometry._compiled.gjk_indexed`).
+    """
+    ta, pa, tb, pb = (np.ascontiguousarray(x, dtype=np.int64) for x in (ta, pa, tb, pb))
+    m = ta.shape[0]
+    dist, p_a, p_b, normal = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    iters, ia, lam = np.zeros(m, np.int64), np.zeros((m, 4), np.int64), np.zeros((m, 4))
+    inter = np.zeros(m, dtype=bool)
+    if m:
+        gjk_indexed(va, ta, pa, np.ascontiguousarray(na, dtype=np.int64), bool(swept), vb, tb, pb,
+                    np.ascontiguousarray(nb, dtype=np.int64), float(rel_tol), int(max_iter), dist,
+                    p_a, p_b, normal, iters, ia, lam, inter)
+    return PairDistance(dist, p_a, p_b, normal, iters, ia, lam), inter
 
 
 def gjk_distance_numpy(va: np.ndarray, vb: np.ndarray, *, rel_tol: float = 1e-10,
@@ -328,6 +358,110 @@ def sat_penetration(a: ConvexObject, b: ConvexObject, X_ba: np.ndarray) -> PairD
     return PairDistance(np.array([best_sep]), p_a[None], p_b[None], u[None], np.array([0]))
 
 
+def _edge_planes(obj: ConvexObject) -> np.ndarray:
+    """(E, 2) the two planes of each true edge: the hull's own adjacency when it has one, else
+    the two planes that both endpoints lie on most closely."""
+    if obj.edge_planes is not None and obj.edge_planes.shape == (obj.edges.shape[0], 2):
+        return np.asarray(obj.edge_planes, dtype=np.int64)
+    res = np.abs(obj.vertices @ obj.normals.T - obj.offsets)  # (V, P)
+    worst = np.maximum(res[obj.edges[:, 0]], res[obj.edges[:, 1]])  # (E, P)
+    return np.argsort(worst, axis=1)[:, :2].astype(np.int64)
+
+
+@dataclass(frozen=True, eq=False)
+class PolytopeTable:
+    """Convex polytopes packed for the compiled penetration kernels, each in its own frame.
+
+    vertices (N, K, 3) and n_vertices (N,); normals (N, F, 3) unit outward plane normals with
+    hi / lo (N, F) the largest / smallest vertex projection on each (hi is the offset);
+    n_planes (N,); edges (N, E, 2) true edges (vertex pairs) with edge_planes (N, E, 2) their
+    two planes and n_edges (N,). Padding repeats the first entry; kernels read the counts.
+    """
+
+    vertices: np.ndarray
+    n_vertices: np.ndarray
+    normals: np.ndarray
+    hi: np.ndarray
+    lo: np.ndarray
+    n_planes: np.ndarray
+    edges: np.ndarray
+    edge_planes: np.ndarray
+    n_edges: np.ndarray
+
+    @classmethod
+    def of(cls, objects) -> PolytopeTable:
+        objs = list(objects)
+        n = max(len(objs), 1)
+        K = max([len(o.vertices) for o in objs] + [1])
+        F = max([len(o.normals) for o in objs] + [1])
+        E = max([len(o.edges) for o in objs] + [1])
+        V = np.zeros((n, K, 3))
+        N = np.zeros((n, F, 3))
+        hi = np.zeros((n, F))
+        lo = np.zeros((n, F))
+        ed = np.zeros((n, E, 2), np.int64)
+        ep = np.zeros((n, E, 2), np.int64)
+        nv, nf, ne = (np.zeros(n, np.int64) for _ in range(3))
+        for i, o in enumerate(objs):
+            k, f, e = len(o.vertices), len(o.normals), len(o.edges)
+            V[i, :k], V[i, k:] = o.vertices, o.vertices[0]
+            proj = o.vertices @ o.normals.T
+            N[i, :f], hi[i, :f], lo[i, :f] = o.normals, proj.max(axis=0), proj.min(axis=0)
+            ed[i, :e], ep[i, :e] = o.edges, _edge_planes(o)
+            nv[i], nf[i], ne[i] = k, f, e
+        return cls(V, nv, N, hi, lo, nf, ed, ep, ne)
+
+    def _arrays(self):
+        return (self.vertices, self.n_vertices, self.normals, self.hi, self.lo, self.edges,
+                self.edge_planes, self.n_edges, self.n_planes)
+
+
+def sat_penetration_batch(table_a: PolytopeTable, ia, Xa, table_b: PolytopeTable, ib,
+                          Xb) -> PairDistance:
+    """`sat_penetration` of M overlapping pairs in one compiled call, world frame.
+
+    Pair m is polytope ``ia[m]`` of ``table_a`` placed by ``Xa[m]`` (4, 4) against ``ib[m]`` of
+    ``table_b`` placed by ``Xb[m]``. Same candidate axes and witnesses as `sat_penetration`;
+    edge pairs are pre-selected by the Gauss-map test (only pairs whose cross product can be a
+    face normal of A - B are measured), which leaves the maximum unchanged. Where several axes
+    attain the maximum to rounding (faces lying on faces), the first in `sat_penetration`'s
+    order wins, as there. ``kind`` says which axis won (0 a face of A, 1 of B, 2 edges).
+    """
+    ia = np.ascontiguousarray(ia, dtype=np.int64)
+    ib = np.ascontiguousarray(ib, dtype=np.int64)
+    Xa = np.ascontiguousarray(Xa, dtype=float).reshape(-1, 4, 4)
+    Xb = np.ascontiguousarray(Xb, dtype=float).reshape(-1, 4, 4)
+    m = ia.shape[0]
+    dist, pa, pb, nrm = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    kind = np.zeros(m, np.int64)
+    if m:
+        sat_batch(*table_a._arrays(), *table_b._arrays(), ia, ib, Xa, Xb, dist, pa, pb, nrm, kind)
+    return PairDistance(dist, pa, pb, nrm, np.zeros(m, np.int64), kind=kind)
+
+
+def epa_penetration_batch(va, vb, n_a=None, n_b=None, *, rel_tol: float = 1e-10):
+    """Penetration depth of M overlapping pairs of bare vertex sets by EPA, one compiled call.
+
+    va (M, Ka, 3), vb (M, Kb, 3) world-frame vertices; n_a, n_b (M,) how many of each row are
+    real (default all; the rest may be anything, e.g. padding). For polytopes EPA ends on a face
+    of the Minkowski difference A - B, so depth and normal are exact to rounding; witnesses
+    follow `sat_penetration`'s rules (see `ccdrake.geometry._penetration.epa_batch`). Returns
+    (PairDistance, ok) with ``ok`` (M,) False where EPA failed (the pair is separated after
+    all, or numerical trouble; its row is zero): measure those another way.
+    """
+    va = np.ascontiguousarray(va, dtype=float)
+    vb = np.ascontiguousarray(vb, dtype=float)
+    m = va.shape[0]
+    na = np.full(m, va.shape[1], np.int64) if n_a is None else np.ascontiguousarray(n_a, np.int64)
+    nb = np.full(m, vb.shape[1], np.int64) if n_b is None else np.ascontiguousarray(n_b, np.int64)
+    dist, pa, pb, nrm = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    kind = np.zeros(m, np.int64)
+    status = np.zeros(m, np.int64)
+    if m:
+        epa_batch(va, na, vb, nb, float(rel_tol), dist, pa, pb, nrm, kind, status)
+    return PairDistance(dist, pa, pb, nrm, status, kind=kind), status == 0
+
+
 def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDistance:
     """Signed distance of overlapping hulls for a robot that moves only in a plane.
 
@@ -339,12 +473,7 @@ def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDist
     """
     from scipy.spatial import ConvexHull
 
-    n = np.asarray(plane_normal, float)
-    n = n / np.linalg.norm(n)
-    e1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
-    E = np.stack([e1, e2])  # (2, 3): plane coordinates
+    E = _plane_basis(plane_normal)  # (2, 3): plane coordinates
 
     def edge_normals(v):
         p = v @ E.T
@@ -370,6 +499,34 @@ def planar_penetration(va: np.ndarray, vb: np.ndarray, plane_normal) -> PairDist
         p_a = va[np.argmin(pa[:, k])]
         p_b = p_a - best * u
     return PairDistance(np.array([best]), p_a[None], p_b[None], u[None], np.array([0]))
+
+
+def _plane_basis(plane_normal) -> np.ndarray:
+    """(2, 3) orthonormal in-plane axes of `planar_penetration`."""
+    n = np.asarray(plane_normal, float)
+    n = n / np.linalg.norm(n)
+    e1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+    e1 /= np.linalg.norm(e1)
+    return np.stack([e1, np.cross(n, e1)])
+
+
+def planar_penetration_batch(va, vb, plane_normal, n_a=None, n_b=None) -> PairDistance:
+    """`planar_penetration` of M pairs in one compiled call (`_penetration.planar_batch`).
+
+    va (M, Ka, 3), vb (M, Kb, 3); n_a, n_b (M,) how many of each row are real (default all).
+    Same axes, order and witnesses as `planar_penetration` (its 2-D hulls by a monotone chain
+    instead of Qhull: where several axes tie, as parallel edges do, the first found may differ).
+    """
+    va = np.ascontiguousarray(va, dtype=float)
+    vb = np.ascontiguousarray(vb, dtype=float)
+    m = va.shape[0]
+    na = np.full(m, va.shape[1], np.int64) if n_a is None else np.ascontiguousarray(n_a, np.int64)
+    nb = np.full(m, vb.shape[1], np.int64) if n_b is None else np.ascontiguousarray(n_b, np.int64)
+    E = _plane_basis(plane_normal)
+    dist, pa, pb, nrm = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+    if m:
+        planar_batch(va, na, vb, nb, E[0].copy(), E[1].copy(), dist, pa, pb, nrm)
+    return PairDistance(dist, pa, pb, nrm, np.zeros(m, np.int64))
 
 
 def _line_closest(p0, p1, q0, q1):
@@ -505,12 +662,17 @@ def frank_wolfe_interpolated(v1: ConvexObject, v2: ConvexObject, alpha: float, s
                              va: np.ndarray, *, x0_weights: np.ndarray | None = None,
                              gap_tol: float = 1e-6, max_iter: int = 40,
                              stop_above: float = np.inf, smoothing: float = 0.0,
-                             grid: tuple[float, ...] = tuple(0.4 ** np.arange(10))):
+                             grid: tuple[float, ...] = tuple(0.4 ** np.arange(10)),
+                             counts: np.ndarray | None = None,
+                             cold_start: np.ndarray | None = None):
     """`frank_wolfe_min` of eq. (2) for the pair v1 -> v2 over conv(va[m]), compiled.
 
     Same iteration and results as `frank_wolfe_min` with ``fun`` the interpolated SDF smoothed
     inside by ``smoothing`` (m); ``shaping`` is an `ExponentialShaping` or `LinearShaping`.
-    Returns a `FrankWolfeResult` whose ``exact`` is the unsmoothed value at x.
+    ``counts`` (M,): only the first counts[m] vertices of row m are used (the rest pad; default
+    all); ``cold_start`` (M, 3): the point whose linearisation picks a cold row's first vertex
+    (default the mean of all K rows of va, padding included, as `frank_wolfe_min`). Returns a
+    `FrankWolfeResult` whose ``exact`` is the unsmoothed value at x.
     """
     from ccdrake.geometry.interpolate import ExponentialShaping, LinearShaping
 
@@ -523,11 +685,15 @@ def frank_wolfe_interpolated(v1: ConvexObject, v2: ConvexObject, alpha: float, s
                         f"got {type(shaping).__name__}")
     va = np.ascontiguousarray(va, dtype=float)
     m, k, _ = va.shape
+    counts = (np.full(m, k, np.int64) if counts is None
+              else np.ascontiguousarray(counts, dtype=np.int64))
+    cold = (va.mean(axis=1) if cold_start is None
+            else np.ascontiguousarray(cold_start, dtype=float))
     lam = np.zeros((m, k)) if x0_weights is None else np.array(x0_weights, dtype=float)
     x, val, grad = np.zeros((m, 3)), np.zeros(m), np.zeros((m, 3))
     val_exact, gap, iters = np.zeros(m), np.zeros(m), np.zeros(m, dtype=np.int64)
     if m:
-        fw_interpolated(va, lam, v1.normals, v1.offsets, _triangles(v1), v2.normals, v2.offsets,
+        fw_interpolated(va, counts, cold, lam, v1.normals, v1.offsets, _triangles(v1), v2.normals, v2.offsets,
                         _triangles(v2), float(alpha), kind, eta, cap, float(smoothing),
                         float(gap_tol), int(max_iter), float(stop_above),
                         np.asarray(grid, dtype=float), x, val, grad, val_exact, gap, iters)
