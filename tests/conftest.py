@@ -28,9 +28,22 @@ def _compiled_kernels(_session_cache_dir):
     """On a cold kernel cache (a fresh clone's first test run), compile the numba kernels once
     before any test runs (one tool-extraction plan uses them all, about 16 s of CPU), so that no
     test with a time budget pays for the compilation. A no-op once they are cached."""
-    folder = Path(os.environ["CCDRAKE_NUMBA_CACHE_DIR"])
-    if any(folder.glob("*/*.nbi")):
-        return
+    import hashlib
+
     import ccdrake
 
+    folder = Path(os.environ["CCDRAKE_NUMBA_CACHE_DIR"])
+    package = Path(ccdrake.__file__).parent
+    missing = []
+    for src in package.rglob("*.py"):  # a kernel module's folder is named by its source hash
+        text = src.read_bytes()
+        if b"@njit" not in text:
+            continue
+        name = ".".join(src.relative_to(package).with_suffix("").parts)
+        if not any((folder / f"{name}-{hashlib.sha256(text).hexdigest()[:24]}").glob("*.nbi")):
+            missing.append(name)
+    if not missing:
+        return
+    # The Panda (3-D pieces, Frank-Wolfe, validation) and the planar car (in-plane depths).
     ccdrake.plan(ccdrake.load_scene("tool-extraction", seed=0))
+    ccdrake.plan(ccdrake.load_scene("car_gap"))
